@@ -1,0 +1,18 @@
+//! # icepole
+//!
+//! The core of icepole: reinforcement-learning environments that behave exactly as Gymnasium's
+//! do, the agents that learn them, and a small neural-network library with reverse-mode
+//! autodiff. It has no `std`, no global random number generator and no I/O: every random draw
+//! comes from an RNG the caller passes in, so a seed reproduces a run exactly, natively and in
+//! WebAssembly alike.
+#![cfg_attr(not(test), no_std)]
+#![warn(
+    clippy::std_instead_of_core,
+    clippy::std_instead_of_alloc,
+    clippy::alloc_instead_of_core
+)]
+
+extern crate alloc;
+
+pub mod env;
+pub mod rng;

@@ -1,0 +1,1 @@
+//! Random numbers: NumPy's PCG64 and SeedSequence, so that a seed gives Gymnasium's draws.

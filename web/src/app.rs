@@ -7,14 +7,14 @@ pub const LESSONS: [(&str, &str); 5] = [
     ("frozenlake", "FrozenLake"),
     ("qlearning", "Q-learning"),
     ("cartpole", "CartPole"),
-    ("dqn", "Deep Q-network"),
+    ("dqn", "Deep Q-network (DQN)"),
 ];
 
 /// The whole page.
 #[function_component(App)]
 pub fn app() -> Html {
     html! {
-        <main class="shell">
+        <main class="shell" data-app-ready="true">
             <header><h1>{ "icepole" }</h1><p>{ "Reinforcement learning, live in your browser." }</p></header>
             <nav aria-label="Lessons">
                 <ol class="lesson-list">

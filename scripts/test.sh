@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Runs every check and test icepole has, stopping at the first failure. Installs whatever is
+# missing first (scripts/install-tools.sh), so it works on a fresh machine; warm, it only checks.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export PATH="$HOME/.cargo/bin:$PWD/tests/node_modules/.bin:$PATH"
+export CHROMEDRIVER=/usr/bin/chromedriver
+export CARGO_TERM_COLOR="${CARGO_TERM_COLOR:-auto}"
+
+started=$(date +%s)
+timings=()
+step() { # name command...
+  local name=$1 t0
+  shift
+  printf '\n\033[1m==> %s\033[0m\n' "$name"
+  t0=$(date +%s)
+  "$@"
+  timings+=("$(printf '%5ss  %s' "$(($(date +%s) - t0))" "$name")")
+}
+
+step "install tools" scripts/install-tools.sh
+step "cargo fmt --check" cargo fmt --all --check
+step "clippy (native)" cargo clippy --workspace --all-targets --locked -- -D warnings
+step "clippy (wasm32)" cargo clippy -p icepole -p icepole-web --all-targets --locked \
+  --target wasm32-unknown-unknown -- -D warnings
+# wasm32v1-none has no std at all: the core building there proves no std crept in.
+step "core builds without std" cargo build -p icepole --locked --target wasm32v1-none
+step "cargo doc" env RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked
+step "cargo test" cargo test --workspace --locked
+step "wasm-pack test: core" wasm-pack test --headless --chrome crates/icepole
+step "wasm-pack test: web" wasm-pack test --headless --chrome web
+step "trunk build --release" trunk build --release
+step "end-to-end tests" bash -c 'cd tests && node --test --test-concurrency=1 --test-reporter=spec e2e/'
+
+printf '\n\033[1mAll checks passed in %ss:\033[0m\n' "$(($(date +%s) - started))"
+printf '%s\n' "${timings[@]}"

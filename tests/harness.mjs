@@ -1,0 +1,150 @@
+// The end-to-end harness: serves the release build (dist/) on 127.0.0.1 under a sub-path, as a
+// course site would, drives Debian's Chromium headless through playwright-core, fails a test on
+// any console error or uncaught exception, and saves a screenshot of every page it visits.
+import { after } from 'node:test';
+import assert from 'node:assert/strict';
+import { createServer } from 'node:http';
+import { readFile, mkdir, mkdtemp, rm } from 'node:fs/promises';
+import { existsSync } from 'node:fs';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const here = path.dirname(fileURLToPath(import.meta.url));
+export const repoRoot = path.resolve(here, '..');
+export const distDir = process.env.ICEPOLE_DIST ?? path.join(repoRoot, 'dist');
+export const screenshotDir = path.join(here, 'screenshots');
+/** The app is served below this sub-path, to prove its asset URLs are relative. */
+export const subPath = '/course/week-5/icepole/';
+
+/** Chromium flags that work as root with this machine's closed network (TOOLCHAIN.md). */
+export const chromiumArgs = [
+  '--headless=new', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  '--no-first-run', '--disable-quic',
+];
+
+const mimeTypes = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.mjs': 'text/javascript',
+  '.wasm': 'application/wasm', '.css': 'text/css', '.json': 'application/json',
+  '.png': 'image/png', '.svg': 'image/svg+xml', '.ico': 'image/x-icon', '.txt': 'text/plain',
+};
+
+let serverPromise;
+let browserPromise;
+let profileDir;
+
+/** Serves `distDir` below `subPath` on a free loopback port; resolves to the app's base URL. */
+export function appBaseUrl() {
+  serverPromise ??= (async () => {
+    assert.ok(existsSync(path.join(distDir, 'index.html')),
+      `no release build at ${distDir}: run \`trunk build --release\` first`);
+    const server = createServer(async (req, res) => {
+      const url = new URL(req.url, 'http://127.0.0.1');
+      if (!url.pathname.startsWith(subPath)) {
+        res.writeHead(404).end('outside the app\'s sub-path');
+        return;
+      }
+      const relative = decodeURIComponent(url.pathname.slice(subPath.length)) || 'index.html';
+      const file = path.join(distDir, path.normalize(relative));
+      if (!file.startsWith(distDir)) {
+        res.writeHead(403).end();
+        return;
+      }
+      try {
+        const body = await readFile(file);
+        res.writeHead(200, {
+          'content-type': mimeTypes[path.extname(file)] ?? 'application/octet-stream',
+          'cache-control': 'no-store',
+        });
+        res.end(body);
+      } catch {
+        res.writeHead(404).end('not found');
+      }
+    });
+    await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
+    after(() => server.close());
+    return `http://127.0.0.1:${server.address().port}${subPath}`;
+  })();
+  return serverPromise;
+}
+
+/** One headless Chromium per test file, with a fresh profile, closed when the file is done. */
+export function browser() {
+  browserPromise ??= (async () => {
+    profileDir = await mkdtemp(path.join(tmpdir(), 'icepole-chromium-'));
+    const launched = await chromium.launch({
+      executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
+      args: [...chromiumArgs, `--user-data-dir=${profileDir}`],
+    });
+    after(async () => {
+      await launched.close();
+      await rm(profileDir, { recursive: true, force: true });
+    });
+    return launched;
+  })();
+  return browserPromise;
+}
+
+function screenshotName(t, suffix) {
+  const base = t.fullName ?? t.name;
+  return `${base}${suffix}`.replace(/[^a-z0-9]+/gi, '-').replace(/^-|-$/g, '').toLowerCase();
+}
+
+/**
+ * Opens the app at `query` (for example `?lesson=frozenlake&seed=3`) in a new page, runs `body`
+ * with it, then saves a screenshot and fails the test on any console error or page error.
+ *
+ * `body` receives `{ page, url, errors, screenshot(label) }`; set `options.viewport` to test a
+ * phone or a projector, `options.allowConsoleErrors` to a regex for errors a test provokes on
+ * purpose (none should be needed: the app reports bad input in the page, not the console).
+ */
+export async function withApp(t, query, body, options = {}) {
+  const base = await appBaseUrl();
+  const context = await (await browser()).newContext({
+    viewport: options.viewport ?? { width: 1280, height: 900 },
+    reducedMotion: options.reducedMotion ?? 'no-preference',
+    colorScheme: options.colorScheme ?? 'light',
+    acceptDownloads: true,
+  });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (message) => {
+    if (message.type() === 'error' && !(options.allowConsoleErrors?.test(message.text()))) {
+      errors.push(`console error: ${message.text()}`);
+    }
+  });
+  page.on('pageerror', (error) => errors.push(`uncaught exception: ${error.message}`));
+  page.on('requestfailed', (request) => errors.push(`request failed: ${request.url()}`));
+  await mkdir(screenshotDir, { recursive: true });
+  let shots = 0;
+  const screenshot = async (label = '') => {
+    shots += 1;
+    const name = screenshotName(t, label ? `-${label}` : shots > 1 ? `-${shots}` : '');
+    await page.screenshot({ path: path.join(screenshotDir, `${name}.png`), fullPage: true });
+  };
+  const url = `${base}${query ?? ''}`;
+  try {
+    await page.goto(url, { waitUntil: 'load' });
+    await body({ page, url, base, errors, screenshot });
+  } finally {
+    await screenshot('final').catch(() => {});
+    await context.close();
+  }
+  assert.deepEqual(errors, [], 'the page logged errors');
+}
+
+/** Waits until the Yew app has mounted (its shell is in the DOM). */
+export async function waitForApp(page) {
+  await page.waitForSelector('[data-app-ready]', { timeout: 10_000 });
+}
+
+/** Runs axe-core in the page and returns the serious and critical violations. */
+export async function seriousAxeViolations(page) {
+  await page.addScriptTag({ path: path.join(here, 'node_modules/axe-core/axe.min.js') });
+  const result = await page.evaluate(async () => window.axe.run(document));
+  return result.violations
+    .filter((v) => v.impact === 'serious' || v.impact === 'critical')
+    .map((v) => `${v.id} (${v.impact}): ${v.help} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
+}

@@ -4,6 +4,8 @@
 //! Every random draw an environment makes comes from the RNG its caller passes to `reset` and
 //! `step`, so the same seed gives the same episode wherever it runs.
 
+pub mod cart_pole;
+
 use rand_core::Rng;
 
 /// What one call of [`Environment::step`] returns.

@@ -15,4 +15,5 @@
 extern crate alloc;
 
 pub mod env;
+pub mod nn;
 pub mod rng;

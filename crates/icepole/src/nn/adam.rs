@@ -1,0 +1,172 @@
+//! Adam exactly as PyTorch's `torch.optim.Adam` (single-tensor CPU path), and gradient clipping
+//! by global norm as `torch.nn.utils.clip_grad_norm_`.
+
+use super::{Matrix, NnError, Tape, Var};
+use alloc::vec::Vec;
+
+/// Adam's hyperparameters; the default is PyTorch's (lr 1e-3, betas (0.9, 0.999), eps 1e-8).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AdamConfig {
+    /// The learning rate.
+    pub lr: f64,
+    /// The decay of the first-moment average.
+    pub beta1: f64,
+    /// The decay of the second-moment average.
+    pub beta2: f64,
+    /// Added to the bias-corrected √v, as PyTorch adds it (after the correction).
+    pub eps: f64,
+}
+
+impl Default for AdamConfig {
+    fn default() -> Self {
+        Self {
+            lr: 1e-3,
+            beta1: 0.9,
+            beta2: 0.999,
+            eps: 1e-8,
+        }
+    }
+}
+
+impl AdamConfig {
+    /// PyTorch's defaults with learning rate `lr`.
+    pub fn with_lr(lr: f64) -> Self {
+        Self {
+            lr,
+            ..Self::default()
+        }
+    }
+
+    /// Checks the ranges PyTorch checks: lr >= 0, eps >= 0, betas in [0, 1).
+    pub fn validate(&self) -> Result<(), NnError> {
+        let bad = |name, reason| Err(NnError::InvalidHyperparameter { name, reason });
+        if !(self.lr >= 0.0 && self.lr.is_finite()) {
+            return bad("lr", "the learning rate must be finite and at least 0");
+        }
+        if !(self.eps >= 0.0 && self.eps.is_finite()) {
+            return bad("eps", "eps must be finite and at least 0");
+        }
+        if !(0.0..1.0).contains(&self.beta1) || !(0.0..1.0).contains(&self.beta2) {
+            return bad("betas", "each beta must be in [0, 1)");
+        }
+        Ok(())
+    }
+}
+
+/// The Adam optimiser's state: a step count and two moment buffers per parameter.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Adam {
+    config: AdamConfig,
+    step: u64,
+    m: Vec<Vec<f64>>,
+    v: Vec<Vec<f64>>,
+}
+
+impl Adam {
+    /// A fresh optimiser (step 0, zero moments).
+    pub fn new(config: AdamConfig) -> Result<Self, NnError> {
+        config.validate()?;
+        Ok(Self {
+            config,
+            step: 0,
+            m: Vec::new(),
+            v: Vec::new(),
+        })
+    }
+
+    /// The hyperparameters.
+    pub fn config(&self) -> &AdamConfig {
+        &self.config
+    }
+
+    /// How many steps were taken.
+    pub fn steps(&self) -> u64 {
+        self.step
+    }
+
+    /// One Adam step over `(parameter, gradient)` pairs, always given in the same order:
+    /// m ← lerp(m, g, 1-β1); v ← β2·v + (1-β2)·g²; θ ← θ - (lr/(1-β1ᵗ))·m/(√v/√(1-β2ᵗ) + eps).
+    pub fn step<'a>(
+        &mut self,
+        pairs: impl IntoIterator<Item = (&'a mut Matrix, &'a Matrix)>,
+    ) -> Result<(), NnError> {
+        self.step += 1;
+        let AdamConfig {
+            lr,
+            beta1,
+            beta2,
+            eps,
+        } = self.config;
+        let t = self.step as f64;
+        let bias_correction1 = 1.0 - libm::pow(beta1, t);
+        let bias_correction2_sqrt = libm::sqrt(1.0 - libm::pow(beta2, t));
+        let step_size = lr / bias_correction1;
+        let weight = 1.0 - beta1;
+        for (k, (param, grad)) in pairs.into_iter().enumerate() {
+            if param.shape() != grad.shape() {
+                let (left, right) = (param.shape(), grad.shape());
+                return Err(NnError::ShapeMismatch {
+                    op: "adam",
+                    left,
+                    right,
+                });
+            }
+            if k == self.m.len() {
+                self.m.push(alloc::vec![0.0; param.as_slice().len()]);
+                self.v.push(alloc::vec![0.0; param.as_slice().len()]);
+            }
+            let (m, v) = (&mut self.m[k], &mut self.v[k]);
+            let it = param
+                .as_mut_slice()
+                .iter_mut()
+                .zip(grad.as_slice())
+                .zip(m.iter_mut().zip(v.iter_mut()));
+            for ((p, &g), (m, v)) in it {
+                // torch.lerp: start + w·(end - start) for w < 0.5.
+                *m = if weight < 0.5 {
+                    *m + weight * (g - *m)
+                } else {
+                    g - (g - *m) * (1.0 - weight)
+                };
+                *v = *v * beta2 + (1.0 - beta2) * g * g;
+                let denom = libm::sqrt(*v) / bias_correction2_sqrt + eps;
+                *p += -step_size * (*m / denom);
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Scales the gradients of `params` so that their global 2-norm is at most `max_norm`, as
+/// `torch.nn.utils.clip_grad_norm_` (coefficient max_norm/(norm + 1e-6), capped at 1), and
+/// returns the norm before clipping. A NaN or infinite norm is an error.
+pub fn clip_grad_norm(tape: &mut Tape, params: &[Var], max_norm: f64) -> Result<f64, NnError> {
+    if !(max_norm > 0.0) {
+        let reason = "the gradient norm limit must be positive";
+        return Err(NnError::InvalidHyperparameter {
+            name: "max_grad_norm",
+            reason,
+        });
+    }
+    let mut sum_sq = 0.0;
+    for &p in params {
+        if let Some(g) = tape.grad(p) {
+            sum_sq += g.as_slice().iter().map(|x| x * x).sum::<f64>();
+        }
+    }
+    let norm = libm::sqrt(sum_sq);
+    if !norm.is_finite() {
+        return Err(NnError::NonFinite {
+            what: "gradient norm",
+        });
+    }
+    let coef = max_norm / (norm + 1e-6);
+    if coef < 1.0 {
+        for &p in params {
+            if let Some(g) = tape.grad_mut(p) {
+                g.as_mut_slice().iter_mut().for_each(|x| *x *= coef);
+            }
+        }
+    }
+    Ok(norm)
+}

@@ -1,28 +1,107 @@
-//! The lesson shell: title, lesson navigation, and the current lesson.
+//! The lesson shell: reads the settings from the URL (drawing a seed when there is none),
+//! keeps the URL and `localStorage` in step with every change, and lays out the title, the
+//! lesson navigation, notices, the current lesson and the Share panel. With `embed=1` only
+//! the lesson's widgets remain.
+
 use yew::prelude::*;
 
-/// The lessons, in teaching order.
-pub const LESSONS: [(&str, &str); 5] = [
-    ("mdp", "Agent and environment: the MDP"),
-    ("frozenlake", "FrozenLake"),
-    ("qlearning", "Q-learning"),
-    ("cartpole", "CartPole"),
-    ("dqn", "Deep Q-network (DQN)"),
-];
+use crate::browser;
+use crate::components::{lesson_view::LessonView, nav::LessonNav, notices::Notices, share::Share};
+use crate::url_state::{self, Notice, Settings};
+
+/// Where the last settings are kept, so a bare visit resumes where the learner left off.
+const SETTINGS_KEY: &str = "icepole.settings";
+
+/// Reads the URL (or, for a bare URL, the stored settings) and draws a seed if none is named.
+fn initial_state() -> (Settings, Vec<Notice>) {
+    let mut pairs = browser::read_query();
+    if pairs.is_empty() {
+        if let Some(stored) = browser::load(SETTINGS_KEY) {
+            pairs = browser::decode_query(&stored);
+        }
+    }
+    let parsed = url_state::parse(&pairs);
+    let mut settings = parsed.settings;
+    if !parsed.has_seed {
+        settings.seed = browser::fresh_seed();
+    }
+    (settings, parsed.notices)
+}
+
+fn remember(settings: &Settings) {
+    browser::write_query(settings);
+    // Never remember embed: a course page's iframe must not change the full app's layout.
+    let stored = Settings {
+        embed: false,
+        ..settings.clone()
+    };
+    browser::save(SETTINGS_KEY, &browser::encode_query(&stored));
+}
 
 /// The whole page.
 #[function_component(App)]
 pub fn app() -> Html {
+    let state = use_state(initial_state);
+    let (settings, notices) = (*state).clone();
+
+    // Write the seed just drawn (and any defaults) into the URL once, on mount.
+    {
+        let settings = settings.clone();
+        use_effect_with((), move |_| remember(&settings));
+    }
+
+    let on_change = {
+        let state = state.clone();
+        Callback::from(move |next: Settings| {
+            remember(&next);
+            let notices = state.1.clone();
+            state.set((next, notices));
+        })
+    };
+    let on_dismiss = {
+        let state = state.clone();
+        Callback::from(move |index: usize| {
+            let (s, mut n) = (*state).clone();
+            if index < n.len() {
+                n.remove(index);
+            }
+            state.set((s, n));
+        })
+    };
+    let on_notice = {
+        let state = state.clone();
+        Callback::from(move |notice: Notice| {
+            let (s, mut n) = (*state).clone();
+            if !n.contains(&notice) {
+                n.push(notice);
+            }
+            state.set((s, n));
+        })
+    };
+
+    let lesson = html! {
+        <LessonView settings={settings.clone()} on_change={on_change.clone()}
+            on_notice={on_notice.clone()} />
+    };
+    if settings.embed {
+        return html! {
+            <div class="app embed" data-app-ready="true">
+                <Notices notices={notices} on_dismiss={on_dismiss} />
+                <main id="lesson" class="lesson">{ lesson }</main>
+            </div>
+        };
+    }
     html! {
-        <main class="shell" data-app-ready="true">
-            <header><h1>{ "icepole" }</h1><p>{ "Reinforcement learning, live in your browser." }</p></header>
-            <nav aria-label="Lessons">
-                <ol class="lesson-list">
-                    { for LESSONS.iter().map(|(id, title)| html! {
-                        <li><a href={format!("?lesson={id}")}>{ *title }</a></li>
-                    }) }
-                </ol>
-            </nav>
-        </main>
+        <div class="app" data-app-ready="true">
+            <a class="skip-link" href="#lesson">{ "Skip to the lesson" }</a>
+            <header class="masthead">
+                <h1>{ "icepole" }</h1>
+                <p class="tagline">{ "Reinforcement learning you can poke at, live in your browser." }</p>
+            </header>
+            <LessonNav settings={settings.clone()} on_change={on_change.clone()} />
+            <Notices notices={notices} on_dismiss={on_dismiss} />
+            <main id="lesson" class="lesson" tabindex="-1">{ lesson }</main>
+            <Share settings={settings} />
+        </div>
     }
 }

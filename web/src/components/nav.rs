@@ -1,0 +1,58 @@
+//! The lesson navigation: a numbered list of links, each a full URL (so it opens in a new tab
+//! too) that switches lessons in place and keeps the other settings.
+
+use yew::prelude::*;
+
+use crate::browser;
+use crate::url_state::{Lesson, Settings};
+
+/// Properties of [`LessonNav`].
+#[derive(Properties, PartialEq)]
+pub struct LessonNavProps {
+    /// The settings in use; links keep all but the lesson.
+    pub settings: Settings,
+    /// Called with the settings of the lesson picked.
+    pub on_change: Callback<Settings>,
+}
+
+/// Whether a lesson is still to come (the next part of the app brings it).
+pub fn is_coming_next(lesson: Lesson) -> bool {
+    matches!(lesson, Lesson::CartPole | Lesson::Dqn)
+}
+
+/// The list of lessons.
+#[function_component(LessonNav)]
+pub fn lesson_nav(props: &LessonNavProps) -> Html {
+    let items = Lesson::ALL.iter().map(|&lesson| {
+        let target = Settings {
+            lesson,
+            ..props.settings.clone()
+        };
+        let href = browser::encode_query(&target);
+        let current = props.settings.lesson == lesson;
+        let onclick = {
+            let on_change = props.on_change.clone();
+            Callback::from(move |e: MouseEvent| {
+                // Let modified clicks open a new tab as usual.
+                if e.ctrl_key() || e.meta_key() || e.shift_key() || e.button() != 0 {
+                    return;
+                }
+                e.prevent_default();
+                on_change.emit(target.clone());
+            })
+        };
+        html! {
+            <li>
+                <a {href} {onclick} aria-current={current.then_some("page")}>
+                    { lesson.title() }
+                    if is_coming_next(lesson) { <span class="soon">{ " (coming next)" }</span> }
+                </a>
+            </li>
+        }
+    });
+    html! {
+        <nav class="lesson-nav" aria-label="Lessons">
+            <ol>{ for items }</ol>
+        </nav>
+    }
+}

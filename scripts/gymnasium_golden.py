@@ -62,8 +62,177 @@ def numpy_pcg64():
     write("numpy_pcg64.json", {"numpy": np.__version__, "cases": cases})
 
 
+MAPS = {
+    "4x4": None,
+    "8x8": None,
+    "SFH,FFG": ["SFH", "FFG"],
+    "FFFG,FSHF,HFFF": ["FFFG", "FSHF", "HFFF"],
+}
+
+
+def make_lake(name, slippery, **kwargs):
+    desc = MAPS[name]
+    if desc is None:
+        return gym.make("FrozenLake-v1", map_name=name, is_slippery=slippery, **kwargs)
+    return gym.make("FrozenLake-v1", desc=desc, is_slippery=slippery, **kwargs)
+
+
+def frozenlake_tables():
+    """Gymnasium's P for each map, slippery or not, entry order kept."""
+    cases = []
+    for name in MAPS:
+        for slippery in [False, True]:
+            env = make_lake(name, slippery).unwrapped
+            table = [
+                [[[float(p), int(s2), float(r), bool(t)] for (p, s2, r, t) in env.P[s][a]]
+                 for a in range(4)]
+                for s in range(env.observation_space.n)
+            ]
+            cases.append({"map": name, "slippery": slippery, "P": table})
+    write("frozenlake_tables.json", {"gymnasium": gym.__version__, "cases": cases})
+
+
+def play(env, seed, action_seed, episodes, first_seeded=True):
+    """Several episodes: reset(seed) first, then plain resets; random actions from a
+    separately seeded action space. Records every observation and the ANSI render."""
+    env.action_space.seed(action_seed)
+    runs = []
+    for k in range(episodes):
+        obs, _ = env.reset(seed=seed) if (k == 0 and first_seeded) else env.reset()
+        steps = []
+        render0 = env.render()
+        while True:
+            a = int(env.action_space.sample())
+            obs2, r, term, trunc, _ = env.step(a)
+            steps.append({"action": a, "obs": int(obs2), "reward": float(r),
+                          "terminated": bool(term), "truncated": bool(trunc),
+                          "render": env.render()})
+            if term or trunc:
+                break
+        runs.append({"reset_obs": int(obs), "reset_render": render0, "steps": steps})
+    return runs
+
+
+def frozenlake_episodes():
+    cases = []
+    for name in MAPS:
+        for slippery in [False, True]:
+            for seed in [0, 5, 42]:
+                env = make_lake(name, slippery, render_mode="ansi")
+                limit = env.spec.max_episode_steps
+                cases.append({"map": name, "slippery": slippery, "seed": seed,
+                              "max_episode_steps": limit,
+                              "episodes": play(env, seed, seed + 1000, 6)})
+    # Termination exactly at the time limit: both flags true on the same step.
+    for slippery in [False, True]:
+        for seed in range(40):
+            env = make_lake("4x4", slippery, render_mode="ansi")
+            run = play(env, seed, seed + 7, 1)[0]
+            last = run["steps"][-1]
+            if last["terminated"] and len(run["steps"]) > 2:
+                limit = len(run["steps"])
+                env = make_lake("4x4", slippery, render_mode="ansi", max_episode_steps=limit)
+                again = play(env, seed, seed + 7, 1)
+                assert again[0]["steps"][-1]["terminated"] and again[0]["steps"][-1]["truncated"]
+                cases.append({"map": "4x4", "slippery": slippery, "seed": seed,
+                              "max_episode_steps": limit, "episodes": again})
+                break
+    write("frozenlake_episodes.json", {"gymnasium": gym.__version__, "cases": cases})
+
+
+def frozenlake_random_maps():
+    cases = []
+    for size in [2, 3, 4, 5, 8, 11]:
+        for p in [0.8, 0.5, 1.0, 1.5, 0.35]:
+            for seed in [0, 1, 2, 3, 123]:
+                if p < 0.5 and size > 5:
+                    continue
+                rows = generate_random_map(size=size, p=p, seed=seed)
+                cases.append({"size": size, "p": p, "seed": seed, "rows": rows})
+    write("frozenlake_random_maps.json", {"gymnasium": gym.__version__, "cases": cases})
+
+
+def lesson_q_learning(slippery, seed, episodes=2000, alpha=0.1, gamma=0.95):
+    """The lesson's loop on Gymnasium, with the environment and the noise sharing one PCG64:
+    Generator(bg) for the environment, RandomState(bg).randn (legacy polar method) for the
+    noise. icepole's QLearning with Pcg64::seed_from_u64(seed) makes the same draws."""
+    bg = np.random.PCG64(seed)
+    env = gym.make("FrozenLake-v1", map_name="4x4", is_slippery=slippery)
+    env.reset(seed=0)
+    env.unwrapped.np_random = np.random.Generator(bg)
+    noise = np.random.RandomState(bg)
+    Q = np.zeros([env.observation_space.n, env.action_space.n])
+    rs = np.zeros([episodes])
+    steps = 0
+    for i in range(episodes):
+        r_sum_i = 0
+        t = 0
+        done = False
+        s, _ = env.reset()
+        while not done:
+            a = np.argmax(Q[s, :] + noise.randn(1, env.action_space.n) * (1. / (i / 10 + 1)))
+            s1, r, terminated, truncated, _ = env.step(a)
+            done = terminated or truncated
+            Q[s, a] = (1 - alpha) * Q[s, a] + alpha * (r + gamma * np.max(Q[s1, :]))
+            r_sum_i += r * gamma ** t
+            s = s1
+            t += 1
+            steps += 1
+        rs[i] = r_sum_i
+    n = len(rs) // 10
+    counts = [int(np.sum(rs[k * n:(k + 1) * n] > 0)) for k in range(10)]
+    return {"slippery": slippery, "seed": seed, "episodes": episodes, "alpha": alpha,
+            "gamma": gamma, "env_steps": steps, "goal_counts": counts,
+            "returns": [float(x) for x in rs], "q": Q.tolist(),
+            "rewards_line": "Rewards: {0}".format(np.array(counts, dtype=float))}
+
+
+def frozenlake_q_learning():
+    cases = [lesson_q_learning(slippery, seed) for slippery in [True, False] for seed in [0, 1]]
+    write("frozenlake_qlearning.json", {"gymnasium": gym.__version__, "cases": cases})
+
+
+def value_iteration(P, n_states, horizon=None, gamma=1.0, tol=1e-12):
+    """Backward induction (horizon) or discounted iteration to convergence; ties -> lowest."""
+    V = np.zeros(n_states)
+    def q_values(V):
+        return np.array([[sum(p * (r + (0.0 if t else gamma * V[s2])) for p, s2, r, t in P[s][a])
+                          for a in range(4)] for s in range(n_states)])
+    if horizon is not None:
+        for _ in range(horizon):
+            Q = q_values(V)
+            V = Q.max(axis=1)
+    else:
+        while True:
+            Q = q_values(V)
+            V2 = Q.max(axis=1)
+            if np.max(np.abs(V2 - V)) < tol:
+                V = V2
+                break
+            V = V2
+        Q = q_values(V)
+    return V, [int(x) for x in np.argmax(Q, axis=1)]
+
+
+def frozenlake_value_iteration():
+    cases = []
+    for name, horizon in [("4x4", 100), ("8x8", 200)]:
+        P = make_lake(name, True).unwrapped.P
+        n = len(P)
+        for setting in [{"horizon": horizon}, {"gamma": 0.999}, {"gamma": 0.99}, {"gamma": 1.0}]:
+            V, policy = value_iteration(P, n, setting.get("horizon"), setting.get("gamma", 1.0))
+            cases.append({"map": name, "slippery": True, **setting,
+                          "values": [float(v) for v in V], "policy": policy})
+    write("frozenlake_value_iteration.json", {"gymnasium": gym.__version__, "cases": cases})
+
+
 def main():
     numpy_pcg64()
+    frozenlake_tables()
+    frozenlake_episodes()
+    frozenlake_random_maps()
+    frozenlake_q_learning()
+    frozenlake_value_iteration()
 
 
 if __name__ == "__main__":

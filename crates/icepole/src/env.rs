@@ -5,6 +5,9 @@
 //! `step`, so the same seed gives the same episode wherever it runs.
 
 pub mod cart_pole;
+pub mod frozen_lake;
+pub mod space;
+pub mod time_limit;
 
 use rand_core::Rng;
 

@@ -14,6 +14,8 @@
 
 extern crate alloc;
 
+pub mod agents;
 pub mod env;
+pub mod mdp;
 pub mod nn;
 pub mod rng;

@@ -1,0 +1,15 @@
+//! Agents that act in environments: a random one, tabular Q-learning, and value iteration
+//! (the optimum Q-learning is compared against), and DQN.
+
+pub mod dqn;
+pub mod q_learning;
+mod q_table;
+pub mod random;
+pub mod value_iteration;
+
+pub use q_learning::{
+    Exploration, QLearning, QLearningConfig, QLearningError, QUpdate, bucket_goal_counts,
+};
+pub use q_table::{QTable, argmax};
+pub use random::RandomAgent;
+pub use value_iteration::{Solution, ValueIterationError, discounted, finite_horizon};

@@ -1,0 +1,98 @@
+//! Q-learning's settings, checked before a run starts.
+
+use core::fmt;
+
+/// How Q-learning picks its action while it learns.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Exploration {
+    /// The lesson's rule: `argmax(Q[s, .] + z / (i / 10 + 1))` with `z` standard normal noise,
+    /// one number per action, and `i` the episode index. The noise fades as episodes go by.
+    LessonNoise,
+    /// With probability `epsilon` a uniformly random action, otherwise the greedy one
+    /// (lowest index on ties).
+    EpsilonGreedy {
+        /// The chance of a random action, in `[0, 1]`.
+        epsilon: f64,
+    },
+}
+
+/// Q-learning's settings. [`QLearningConfig::lesson`] is the lesson's.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct QLearningConfig {
+    /// The learning rate `alpha` in `(0, 1]`: `Q <- (1 - alpha) Q + alpha (r + gamma max Q')`.
+    pub alpha: f64,
+    /// The discount `gamma` in `[0, 1]`, for the target and the recorded return.
+    pub gamma: f64,
+    /// How many episodes to run, at least 1.
+    pub episodes: usize,
+    /// How actions are chosen.
+    pub exploration: Exploration,
+}
+
+impl Default for QLearningConfig {
+    /// The lesson's settings.
+    fn default() -> Self {
+        Self::lesson()
+    }
+}
+
+impl QLearningConfig {
+    /// The lesson's settings: `alpha` 0.1, `gamma` 0.95, 2000 episodes, its noise rule.
+    pub const fn lesson() -> Self {
+        Self {
+            alpha: 0.1,
+            gamma: 0.95,
+            episodes: 2000,
+            exploration: Exploration::LessonNoise,
+        }
+    }
+
+    /// Checks every setting's range.
+    pub fn validate(&self) -> Result<(), QLearningError> {
+        if !(self.alpha > 0.0 && self.alpha <= 1.0) {
+            return Err(QLearningError::Alpha(self.alpha));
+        }
+        if !(0.0..=1.0).contains(&self.gamma) {
+            return Err(QLearningError::Gamma(self.gamma));
+        }
+        if self.episodes == 0 {
+            return Err(QLearningError::NoEpisodes);
+        }
+        if let Exploration::EpsilonGreedy { epsilon } = self.exploration
+            && !(0.0..=1.0).contains(&epsilon)
+        {
+            return Err(QLearningError::Epsilon(epsilon));
+        }
+        Ok(())
+    }
+}
+
+/// A Q-learning setting out of range, or an environment it cannot learn.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[non_exhaustive]
+pub enum QLearningError {
+    /// `alpha` is not in `(0, 1]`.
+    Alpha(f64),
+    /// `gamma` is not in `[0, 1]`.
+    Gamma(f64),
+    /// `epsilon` is not in `[0, 1]`.
+    Epsilon(f64),
+    /// Zero episodes were asked for.
+    NoEpisodes,
+    /// The environment has no states or no actions.
+    EmptyEnvironment,
+}
+
+impl fmt::Display for QLearningError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Alpha(a) => write!(f, "alpha (the learning rate) must be in (0, 1], not {a}"),
+            Self::Gamma(g) => write!(f, "gamma (the discount) must be in [0, 1], not {g}"),
+            Self::Epsilon(e) => write!(f, "epsilon must be in [0, 1], not {e}"),
+            Self::NoEpisodes => write!(f, "the number of episodes must be at least 1"),
+            Self::EmptyEnvironment => write!(f, "the environment has no states or no actions"),
+        }
+    }
+}
+
+impl core::error::Error for QLearningError {}

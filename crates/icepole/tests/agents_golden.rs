@@ -1,0 +1,138 @@
+//! Q-learning and value iteration against the lesson's loop and a value iteration run in
+//! Python on Gymnasium's P (golden/frozenlake_qlearning.json, frozenlake_value_iteration.json).
+
+use icepole::agents::{QLearning, QLearningConfig, bucket_goal_counts, discounted, finite_horizon};
+use icepole::env::frozen_lake::FrozenLake;
+use icepole::rng::Pcg64;
+use rand_core::SeedableRng;
+use serde_json::Value;
+
+fn cases(text: &str) -> Vec<Value> {
+    let root: Value = serde_json::from_str(text).expect("golden JSON parses");
+    root["cases"].as_array().expect("cases").clone()
+}
+
+fn f64s(value: &Value) -> Vec<f64> {
+    value
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect()
+}
+
+#[test]
+fn q_learning_reproduces_the_lessons_loop_on_gymnasium() {
+    for case in cases(include_str!("golden/frozenlake_qlearning.json")) {
+        let slippery = case["slippery"].as_bool().unwrap();
+        let seed = case["seed"].as_u64().unwrap();
+        let env = FrozenLake::four_by_four(slippery).with_time_limit();
+        let mut run = QLearning::new(env, QLearningConfig::lesson()).unwrap();
+        run.run(&mut Pcg64::seed_from_u64(seed));
+        let context = format!("slippery={slippery} seed={seed}");
+        assert_eq!(
+            run.env_steps(),
+            case["env_steps"].as_u64().unwrap(),
+            "{context}"
+        );
+        let counts: Vec<u64> = bucket_goal_counts(run.returns(), 10)
+            .iter()
+            .map(|&c| c as u64)
+            .collect();
+        let expected: Vec<u64> = case["goal_counts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_u64().unwrap())
+            .collect();
+        assert_eq!(counts, expected, "{context}");
+        for (ours, theirs) in run.returns().iter().zip(f64s(&case["returns"])) {
+            assert!(
+                (ours - theirs).abs() <= 1e-15,
+                "{context}: return {ours} vs {theirs}"
+            );
+        }
+        let q: Vec<f64> = case["q"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .flat_map(f64s)
+            .collect();
+        assert_eq!(
+            run.q_table().values(),
+            q.as_slice(),
+            "{context}: final Q table"
+        );
+    }
+}
+
+#[test]
+fn value_iteration_matches_python_on_gymnasiums_table() {
+    for case in cases(include_str!("golden/frozenlake_value_iteration.json")) {
+        let env = match case["map"].as_str().unwrap() {
+            "4x4" => FrozenLake::four_by_four(true),
+            _ => FrozenLake::eight_by_eight(true),
+        };
+        let solution = match case["horizon"].as_u64() {
+            Some(h) => finite_horizon(env.mdp(), h as usize),
+            None => discounted(env.mdp(), case["gamma"].as_f64().unwrap()).unwrap(),
+        };
+        let context = format!(
+            "{} horizon {:?} gamma {:?}",
+            case["map"], case["horizon"], case["gamma"]
+        );
+        for (ours, theirs) in solution.values.iter().zip(f64s(&case["values"])) {
+            assert!(
+                (ours - theirs).abs() < 1e-10,
+                "{context}: {ours} vs {theirs}"
+            );
+        }
+        let policy: Vec<usize> = case["policy"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_u64().unwrap() as usize)
+            .collect();
+        assert_eq!(solution.policy, policy, "{context}");
+    }
+}
+
+/// REFERENCE.md section 5's figures, typed in from the reference, not generated.
+#[test]
+fn value_iteration_gives_the_published_optima() {
+    let small = FrozenLake::four_by_four(true);
+    let large = FrozenLake::eight_by_eight(true);
+    let start = |s: &icepole::agents::Solution, env: &FrozenLake| s.start_value(env.mdp());
+    let close = |x: f64, y: f64| (x - y).abs() < 5e-7;
+    assert!(close(
+        start(&finite_horizon(small.mdp(), 100), &small),
+        0.744190
+    ));
+    assert!(close(
+        start(&finite_horizon(large.mdp(), 200), &large),
+        0.913220
+    ));
+    assert!(close(
+        start(&discounted(small.mdp(), 1.0).unwrap(), &small),
+        14.0 / 17.0
+    ));
+    assert!(close(
+        start(&discounted(small.mdp(), 0.999).unwrap(), &small),
+        0.785533
+    ));
+    assert!(close(
+        start(&discounted(large.mdp(), 0.999).unwrap(), &large),
+        0.892635
+    ));
+    assert!(close(
+        start(&discounted(small.mdp(), 0.99).unwrap(), &small),
+        0.542026
+    ));
+    assert!(close(
+        start(&discounted(large.mdp(), 0.99).unwrap(), &large),
+        0.414640
+    ));
+    let policy = [0, 3, 3, 3, 0, 0, 0, 0, 3, 1, 0, 0, 0, 2, 1, 0];
+    assert_eq!(discounted(small.mdp(), 1.0).unwrap().policy, policy);
+    assert_eq!(discounted(small.mdp(), 0.99).unwrap().policy, policy);
+}

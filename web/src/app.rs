@@ -15,10 +15,10 @@ const SETTINGS_KEY: &str = "icepole.settings";
 /// Reads the URL (or, for a bare URL, the stored settings) and draws a seed if none is named.
 fn initial_state() -> (Settings, Vec<Notice>) {
     let mut pairs = browser::read_query();
-    if pairs.is_empty() {
-        if let Some(stored) = browser::load(SETTINGS_KEY) {
-            pairs = browser::decode_query(&stored);
-        }
+    if pairs.is_empty()
+        && let Some(stored) = browser::load(SETTINGS_KEY)
+    {
+        pairs = browser::decode_query(&stored);
     }
     let parsed = url_state::parse(&pairs);
     let mut settings = parsed.settings;

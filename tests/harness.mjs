@@ -4,9 +4,8 @@
 import { after } from 'node:test';
 import assert from 'node:assert/strict';
 import { createServer } from 'node:http';
-import { readFile, mkdir, mkdtemp, rm } from 'node:fs/promises';
+import { readFile, mkdir } from 'node:fs/promises';
 import { existsSync } from 'node:fs';
-import { tmpdir } from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -33,7 +32,6 @@ const mimeTypes = {
 
 let serverPromise;
 let browserPromise;
-let profileDir;
 
 /** Serves `distDir` below `subPath` on a free loopback port; resolves to the app's base URL. */
 export function appBaseUrl() {
@@ -70,18 +68,17 @@ export function appBaseUrl() {
   return serverPromise;
 }
 
-/** One headless Chromium per test file, with a fresh profile, closed when the file is done. */
+/**
+ * One headless Chromium per test file, closed when the file is done. Playwright's `launch`
+ * gives it a fresh temporary profile of its own, and each test gets a new context on top.
+ */
 export function browser() {
   browserPromise ??= (async () => {
-    profileDir = await mkdtemp(path.join(tmpdir(), 'icepole-chromium-'));
     const launched = await chromium.launch({
       executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
-      args: [...chromiumArgs, `--user-data-dir=${profileDir}`],
+      args: chromiumArgs,
     });
-    after(async () => {
-      await launched.close();
-      await rm(profileDir, { recursive: true, force: true });
-    });
+    after(() => launched.close());
     return launched;
   })();
   return browserPromise;
@@ -117,6 +114,9 @@ export async function withApp(t, query, body, options = {}) {
   });
   page.on('pageerror', (error) => errors.push(`uncaught exception: ${error.message}`));
   page.on('requestfailed', (request) => errors.push(`request failed: ${request.url()}`));
+  page.on('response', (response) => {
+    if (response.status() >= 400) errors.push(`HTTP ${response.status()}: ${response.url()}`);
+  });
   await mkdir(screenshotDir, { recursive: true });
   let shots = 0;
   const screenshot = async (label = '') => {

@@ -1,11 +1,62 @@
 //! `icepole`: the command line that reproduces the lesson's numbers.
-use clap::Parser;
+//!
+//! Text for people by default; `--json` writes one JSON object per line for scripts. A bad
+//! argument exits with status 2 and a one-line reason on standard error.
+
+mod cartpole;
+mod frozenlake;
+mod mdp;
+mod output;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+use output::CliError;
 
 /// Reproduces icepole's lessons from the command line.
 #[derive(Parser, Debug)]
 #[command(name = "icepole", version, about)]
-struct Cli {}
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
 
-fn main() {
-    let _cli = Cli::parse();
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// FrozenLake: the transition table, a rendered episode, Q-learning, the optimum.
+    #[command(subcommand)]
+    Frozenlake(frozenlake::FrozenlakeCommand),
+    /// CartPole: step it by hand, a random agent, DQN.
+    #[command(subcommand)]
+    Cartpole(cartpole::CartpoleCommand),
+    /// The lesson's three-state MDP.
+    #[command(subcommand)]
+    Mdp(mdp::MdpCommand),
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        // Help and version go to stdout in full; real errors become one line.
+        Err(error) if !error.use_stderr() => error.exit(),
+        Err(error) => return CliError::usage(one_line(&error.render().to_string())).report(),
+    };
+    let result = match cli.command {
+        Command::Frozenlake(command) => frozenlake::run(command),
+        Command::Cartpole(command) => cartpole::run(command),
+        Command::Mdp(command) => mdp::run(command),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(error) => error.report(),
+    }
+}
+
+/// Clap's message up to its first blank line (the usage hint after it is dropped), as one
+/// line without its `error: ` prefix.
+fn one_line(message: &str) -> String {
+    let reason = message.split("\n\n").next().unwrap_or(message);
+    let words: Vec<&str> = reason.split_whitespace().collect();
+    words.join(" ").trim_start_matches("error: ").to_string()
 }

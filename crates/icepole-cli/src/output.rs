@@ -1,0 +1,85 @@
+//! What every subcommand shares: errors with exit codes, and writing lines to stdout.
+
+use std::fmt::Display;
+use std::io::{self, BufWriter, Write};
+use std::process::ExitCode;
+
+/// A failed command: a bad argument (exit 2) or an output error (exit 1).
+#[derive(Debug)]
+pub enum CliError {
+    /// A value the command cannot use, with a one-line reason.
+    Usage(String),
+    /// Writing the output failed.
+    Io(io::Error),
+}
+
+impl CliError {
+    /// A usage error from any displayable reason.
+    pub fn usage(reason: impl Display) -> Self {
+        Self::Usage(reason.to_string())
+    }
+
+    /// Prints the reason on one line and gives the exit code. A closed pipe (`| head`) is
+    /// not an error worth reporting.
+    pub fn report(self) -> ExitCode {
+        match self {
+            Self::Usage(reason) => {
+                eprintln!("error: {}", reason.replace('\n', " "));
+                ExitCode::from(2)
+            }
+            Self::Io(error) if error.kind() == io::ErrorKind::BrokenPipe => ExitCode::SUCCESS,
+            Self::Io(error) => {
+                eprintln!("error: writing the output failed: {error}");
+                ExitCode::from(1)
+            }
+        }
+    }
+}
+
+impl From<io::Error> for CliError {
+    fn from(error: io::Error) -> Self {
+        Self::Io(error)
+    }
+}
+
+/// Buffered, locked standard output.
+pub fn stdout() -> BufWriter<io::StdoutLock<'static>> {
+    BufWriter::new(io::stdout().lock())
+}
+
+/// Writes `value` as one line of JSON.
+pub fn json_line(out: &mut impl Write, value: &serde_json::Value) -> Result<(), CliError> {
+    serde_json::to_writer(&mut *out, value).map_err(io::Error::from)?;
+    writeln!(out)?;
+    Ok(())
+}
+
+/// Whole numbers printed as NumPy prints a float array of them: `[ 4.  5. 19. 65.]`, each
+/// right-aligned to the widest, as the lesson's `print("Rewards: {0}".format(num_Gs))`.
+pub fn numpy_whole_floats(values: &[usize]) -> String {
+    let width = values
+        .iter()
+        .map(|v| v.to_string().len() + 1)
+        .max()
+        .unwrap_or(0);
+    let cells: Vec<String> = values
+        .iter()
+        .map(|v| format!("{:>width$}", format!("{v}.")))
+        .collect();
+    format!("[{}]", cells.join(" "))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn formats_like_numpy() {
+        assert_eq!(
+            numpy_whole_floats(&[4, 5, 6, 19, 44]),
+            "[ 4.  5.  6. 19. 44.]"
+        );
+        assert_eq!(numpy_whole_floats(&[1, 49, 200]), "[  1.  49. 200.]");
+        assert_eq!(numpy_whole_floats(&[]), "[]");
+    }
+}

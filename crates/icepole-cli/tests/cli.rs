@@ -1,0 +1,181 @@
+//! The `icepole` binary as a user runs it: outputs, JSON shapes and exit codes.
+
+use std::process::{Command, Output};
+
+use serde_json::Value;
+
+fn icepole(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_icepole"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stdout(args: &[&str]) -> String {
+    let output = icepole(args);
+    assert!(
+        output.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    String::from_utf8(output.stdout).expect("UTF-8 output")
+}
+
+/// Exit status 2 and exactly one line on stderr naming `needle`.
+fn rejects(args: &[&str], needle: &str) {
+    let output = icepole(args);
+    assert_eq!(output.status.code(), Some(2), "{args:?}");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr:?}");
+    assert!(stderr.contains(needle), "{args:?}: {stderr:?}");
+    assert!(output.stdout.is_empty());
+}
+
+#[test]
+fn qlearn_prints_the_lessons_rewards_line() {
+    // The same numbers as Gymnasium + NumPy sharing PCG64(0) (tests/golden in the core crate).
+    let text = stdout(&["frozenlake", "qlearn", "--slippery", "--seed", "1"]);
+    assert_eq!(
+        text,
+        "Rewards: [  5.  10.  34.  88. 139. 136. 139. 132. 140. 151.]\n"
+    );
+    let text = stdout(&["frozenlake", "qlearn", "--seed", "0"]);
+    assert_eq!(
+        text,
+        "Rewards: [  1.  49. 200. 200. 200. 200. 200. 200. 200. 200.]\n"
+    );
+}
+
+#[test]
+fn qlearn_json_has_one_object_per_run() {
+    let text = stdout(&[
+        "frozenlake",
+        "qlearn",
+        "--episodes",
+        "50",
+        "--runs",
+        "3",
+        "--seed",
+        "7",
+        "--json",
+    ]);
+    let lines: Vec<Value> = text
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(lines.len(), 3);
+    for (k, line) in lines.iter().enumerate() {
+        assert_eq!(line["seed"], 7 + k as u64);
+        assert_eq!(line["goal_counts"].as_array().unwrap().len(), 10);
+        assert_eq!(line["returns"].as_array().unwrap().len(), 50);
+    }
+}
+
+#[test]
+fn table_is_gymnasiums_p_in_numeric_order() {
+    let text = stdout(&["frozenlake", "table", "--slippery"]);
+    let table: Value = serde_json::from_str(&text).unwrap();
+    assert_eq!(
+        table["desc"],
+        serde_json::json!(["SFFF", "FHFH", "FFFH", "HFFG"])
+    );
+    let right_from_14 = &table["P"]["14"]["2"];
+    let third = 1.0 / 3.0;
+    let fail = (1.0 - third) / 2.0;
+    assert_eq!(
+        right_from_14,
+        &serde_json::json!([
+            [fail, 14, 0.0, false],
+            [third, 15, 1.0, true],
+            [fail, 10, 0.0, false]
+        ])
+    );
+    assert!(text.find("\"9\":").unwrap() < text.find("\"10\":").unwrap());
+}
+
+#[test]
+fn optimum_gives_the_published_values() {
+    let line = stdout(&[
+        "frozenlake",
+        "optimum",
+        "--slippery",
+        "--horizon",
+        "100",
+        "--json",
+    ]);
+    let value: Value = serde_json::from_str(&line).unwrap();
+    assert!((value["value"].as_f64().unwrap() - 0.744190).abs() < 5e-7);
+    assert_eq!(
+        value["policy"],
+        serde_json::json!([0, 3, 3, 3, 0, 0, 0, 0, 3, 1, 0, 0, 0, 2, 1, 0])
+    );
+    let text = stdout(&[
+        "frozenlake",
+        "optimum",
+        "--map",
+        "8x8",
+        "--slippery",
+        "--horizon",
+        "200",
+    ]);
+    assert!(text.contains("0.913220"), "{text}");
+}
+
+#[test]
+fn mdp_optimum_reports_three_states() {
+    let line = stdout(&["mdp", "optimum", "--gamma", "0.9", "--json"]);
+    let value: Value = serde_json::from_str(&line).unwrap();
+    assert_eq!(value["values"].as_array().unwrap().len(), 3);
+    assert_eq!(value["policy"], serde_json::json!([1, 0, 1]));
+    assert!(stdout(&["mdp", "optimum"]).contains("V(s1)"));
+}
+
+#[test]
+fn render_prints_frames_like_gymnasium() {
+    let text = stdout(&["frozenlake", "render", "--seed", "3"]);
+    assert!(
+        text.starts_with("\n\x1b[41mS\x1b[0mFFF\nFHFH\nFFFH\nHFFG\n"),
+        "{text:?}"
+    );
+    assert!(
+        text.contains("  (Left)\n")
+            || text.contains("  (Down)\n")
+            || text.contains("  (Right)\n")
+            || text.contains("  (Up)\n")
+    );
+    assert!(
+        text.lines()
+            .last()
+            .unwrap()
+            .starts_with("Episode over after ")
+    );
+    assert_eq!(
+        text,
+        stdout(&["frozenlake", "render", "--seed", "3"]),
+        "a seed repeats the episode"
+    );
+}
+
+#[test]
+fn bad_arguments_exit_2_with_one_line() {
+    rejects(
+        &["frozenlake", "table", "--map", "SFX,FFG"],
+        "row 0, column 2",
+    );
+    rejects(&["frozenlake", "table", "--map", "SFF,FG"], "rectangular");
+    rejects(&["frozenlake", "table", "--map", "FFF,FFG"], "no start");
+    rejects(&["frozenlake", "table", "--map", "SFS,FFG"], "second start");
+    rejects(&["frozenlake", "table", "--map", "SFF,FFF"], "no goal");
+    rejects(&["frozenlake", "qlearn", "--alpha", "1.5"], "alpha");
+    rejects(&["frozenlake", "qlearn", "--gamma=-0.1"], "gamma");
+    rejects(&["frozenlake", "qlearn", "--episodes", "0"], "episodes");
+    rejects(&["frozenlake", "qlearn", "--runs", "0"], "runs");
+    rejects(&["frozenlake", "optimum"], "--horizon");
+    rejects(
+        &["frozenlake", "optimum", "--horizon", "5", "--gamma", "0.9"],
+        "cannot be used",
+    );
+    rejects(&["frozenlake", "optimum", "--gamma", "0"], "gamma");
+    rejects(&["mdp", "optimum", "--gamma", "1"], "gamma");
+    rejects(&["frozenlake", "fly"], "fly");
+}

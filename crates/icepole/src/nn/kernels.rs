@@ -43,6 +43,27 @@ pub(crate) fn matmul_nt(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize,
     }
 }
 
+/// `c = a · bᵀ` as `a · (bᵀ)` through a transposed copy of `b` in `scratch`: the row-by-row
+/// form, which skips the zeros a ReLU leaves in `a` (about half of them). Worth the copy of
+/// `b` for a batch, not for one row.
+pub(crate) fn matmul_nt_transposed(
+    a: &[f64],
+    b: &[f64],
+    c: &mut [f64],
+    (m, k, n): (usize, usize, usize),
+    scratch: &mut alloc::vec::Vec<f64>,
+) {
+    scratch.clear();
+    scratch.resize(k * n, 0.0);
+    for j in 0..n {
+        for p in 0..k {
+            scratch[p * n + j] = b[j * k + p];
+        }
+    }
+    c.fill(0.0);
+    matmul_nn_acc(a, scratch, c, m, k, n);
+}
+
 /// `c += a · b`, with `a` m x k, `b` k x n and `c` m x n.
 pub(crate) fn matmul_nn_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
     for i in 0..m {

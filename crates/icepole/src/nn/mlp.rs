@@ -16,6 +16,7 @@ pub struct Mlp {
 pub struct Activations {
     current: Matrix,
     next: Matrix,
+    scratch: Vec<f64>,
 }
 
 impl Mlp {
@@ -125,9 +126,9 @@ impl Mlp {
         let last = self.layers.len() - 1;
         for (i, layer) in self.layers.iter().enumerate() {
             if i == 0 {
-                layer.apply(x, &mut buffers.current);
+                layer.apply(x, &mut buffers.current, &mut buffers.scratch);
             } else {
-                layer.apply(&buffers.current, &mut buffers.next);
+                layer.apply(&buffers.current, &mut buffers.next, &mut buffers.scratch);
                 core::mem::swap(&mut buffers.current, &mut buffers.next);
             }
             if i < last {

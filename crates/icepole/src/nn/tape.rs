@@ -67,6 +67,7 @@ pub struct Tape {
     grads: Vec<Matrix>,
     needs_grad: Vec<bool>,
     indices: Vec<usize>,
+    scratch: Vec<f64>,
     len: usize,
 }
 
@@ -360,7 +361,9 @@ impl Tape {
         match op {
             Op::Leaf => {}
             Op::MatMul { a, b } => matmul::forward(&lower[a], &lower[b], out),
-            Op::MatMulNt { a, b } => matmul::forward_nt(&lower[a], &lower[b], out),
+            Op::MatMulNt { a, b } => {
+                matmul::forward_nt(&lower[a], &lower[b], out, &mut self.scratch)
+            }
             Op::AddBias { x, bias } => elementwise::add_bias_forward(&lower[x], &lower[bias], out),
             Op::Relu { x } => elementwise::relu_forward(&lower[x], out),
             Op::Gather { x, start, len } => {

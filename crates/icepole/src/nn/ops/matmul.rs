@@ -4,8 +4,11 @@
 //! `matmul_nt`: C = A·Bᵀ (a layer's `x · Wᵀ` with PyTorch's out x in weights), so dA += dC·B and
 //! dB += dCᵀ·A.
 
-use crate::nn::kernels::{matmul_nn_acc, matmul_nt, matmul_nt_acc, matmul_tn_acc};
+use crate::nn::kernels::{
+    matmul_nn_acc, matmul_nt, matmul_nt_acc, matmul_nt_transposed, matmul_tn_acc,
+};
 use crate::nn::{Matrix, NnError};
+use alloc::vec::Vec;
 
 /// The shape of A·B.
 pub(crate) fn shape(a: &Matrix, b: &Matrix) -> Result<(usize, usize), NnError> {
@@ -55,10 +58,23 @@ pub(crate) fn shape_nt(a: &Matrix, b: &Matrix) -> Result<(usize, usize), NnError
     Ok((a.rows(), b.rows()))
 }
 
-/// C = A·Bᵀ into `out`, already at the right shape.
-pub(crate) fn forward_nt(a: &Matrix, b: &Matrix, out: &mut Matrix) {
+/// Batches at least this tall go through a transposed copy of B (see `matmul_nt_transposed`).
+const TRANSPOSE_FROM_ROWS: usize = 8;
+
+/// C = A·Bᵀ into `out`, already at the right shape; `scratch` holds Bᵀ for tall batches.
+pub(crate) fn forward_nt(a: &Matrix, b: &Matrix, out: &mut Matrix, scratch: &mut Vec<f64>) {
     let (m, k, n) = (a.rows(), a.cols(), b.rows());
-    matmul_nt(a.as_slice(), b.as_slice(), out.as_mut_slice(), m, k, n);
+    if m >= TRANSPOSE_FROM_ROWS {
+        matmul_nt_transposed(
+            a.as_slice(),
+            b.as_slice(),
+            out.as_mut_slice(),
+            (m, k, n),
+            scratch,
+        );
+    } else {
+        matmul_nt(a.as_slice(), b.as_slice(), out.as_mut_slice(), m, k, n);
+    }
 }
 
 /// dA += dC·B.

@@ -1,0 +1,89 @@
+//! Deep Q-learning on CartPole, in the lesson's recipe ([`DqnConfig::lesson`]) or an improved
+//! one ([`DqnConfig::improved`]), driven a few environment steps at a time by a
+//! [`DqnTrainer`] so a browser can interleave training with drawing.
+//!
+//! ```
+//! use icepole::agents::dqn::{DqnConfig, DqnTrainer};
+//! use icepole::rng::Pcg64;
+//! use rand_core::SeedableRng;
+//!
+//! let mut trainer = DqnTrainer::new(DqnConfig::lesson(), Pcg64::seed_from_u64(0))?;
+//! trainer.advance(500)?; // 500 environment steps, with the updates the recipe makes
+//! assert_eq!(trainer.env_steps(), 500);
+//! assert!(trainer.episode_lengths().len() > 1);
+//! let q = trainer.q_values([0.0, 0.0, 0.0, 0.0]);
+//! assert!(q.iter().all(|v| v.is_finite()));
+//! # Ok::<(), icepole::agents::dqn::DqnError>(())
+//! ```
+
+mod config;
+mod learn;
+mod replay;
+mod trainer;
+
+pub use config::{
+    DqnConfig, EpsilonSchedule, LossKind, LossScope, Sampling, TargetNetwork, TrainSchedule,
+};
+pub use replay::{ReplayBuffer, Transition};
+pub use trainer::{DqnOutcome, DqnTrainer, Progress};
+
+use crate::nn::NnError;
+use core::fmt;
+
+/// What can stop DQN training.
+#[derive(Debug, Clone, PartialEq)]
+#[non_exhaustive]
+pub enum DqnError {
+    /// A configuration field is out of range.
+    InvalidConfig {
+        /// The field.
+        field: &'static str,
+        /// What its range is.
+        reason: &'static str,
+    },
+    /// The loss, a gradient or a weight became NaN or infinite.
+    Diverged {
+        /// The episode index at which it happened.
+        episode: usize,
+        /// The environment step count at which it happened.
+        env_step: u64,
+        /// What was not finite.
+        what: &'static str,
+    },
+    /// The network library reported an error.
+    Nn(NnError),
+}
+
+impl fmt::Display for DqnError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            DqnError::InvalidConfig { field, reason } => {
+                write!(f, "invalid DQN setting {field}: {reason}")
+            }
+            DqnError::Diverged {
+                episode,
+                env_step,
+                what,
+            } => write!(
+                f,
+                "training diverged: the {what} became NaN or infinite in episode {episode} (environment step {env_step})"
+            ),
+            DqnError::Nn(e) => write!(f, "neural network: {e}"),
+        }
+    }
+}
+
+impl core::error::Error for DqnError {
+    fn source(&self) -> Option<&(dyn core::error::Error + 'static)> {
+        match self {
+            DqnError::Nn(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl From<NnError> for DqnError {
+    fn from(e: NnError) -> Self {
+        DqnError::Nn(e)
+    }
+}

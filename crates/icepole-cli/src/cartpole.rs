@@ -1,0 +1,308 @@
+//! `icepole cartpole trace|random|dqn`: step Gymnasium's CartPole by hand, run a random agent,
+//! or train the lesson's DQN (or the improved recipe) and print the lesson's progress lines.
+
+use std::io::Write;
+use std::num::{NonZeroU64, NonZeroUsize};
+
+use clap::{Args, Subcommand, ValueEnum};
+use icepole::agents::dqn::{DqnConfig, DqnTrainer};
+use icepole::env::Environment;
+use icepole::env::cart_pole::{CartPole, Push};
+use icepole::env::time_limit::TimeLimit;
+use icepole::rng::{Pcg64, integers};
+use rand_core::SeedableRng;
+use serde_json::json;
+
+use crate::output::{CliError, json_line, stdout};
+
+/// The CartPole subcommands.
+#[derive(Subcommand, Debug)]
+pub enum CartpoleCommand {
+    /// Steps CartPole from a given state with given actions; one JSON line per step.
+    Trace(TraceArgs),
+    /// Runs episodes of uniformly random actions on CartPole-v1.
+    Random(RandomArgs),
+    /// Trains a DQN on CartPole-v0 and prints the lesson's progress lines.
+    Dqn(DqnArgs),
+}
+
+/// Arguments of `cartpole trace`.
+#[derive(Args, Debug)]
+pub struct TraceArgs {
+    /// The starting state `x,x_dot,theta,theta_dot`.
+    #[arg(long, allow_hyphen_values = true)]
+    state: String,
+    /// The actions as digits, 0 = push left, 1 = push right, such as `0110`.
+    #[arg(long)]
+    actions: String,
+    /// The time limit; the trace stops at the step it truncates.
+    #[arg(long, default_value_t = 500)]
+    max_steps: usize,
+}
+
+/// Arguments of `cartpole random`.
+#[derive(Args, Debug)]
+pub struct RandomArgs {
+    /// Episodes to run.
+    #[arg(long, default_value_t = 100)]
+    episodes: usize,
+    /// The seed of every random draw (resets and actions).
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// {"episodes","env_steps","mean_length"}.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Which DQN recipe to train.
+#[derive(ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Recipe {
+    /// The lesson's code to the letter, flaws included.
+    Lesson,
+    /// The same network with the flaws fixed.
+    Improved,
+}
+
+/// Arguments of `cartpole dqn`.
+#[derive(Args, Debug)]
+pub struct DqnArgs {
+    /// The recipe.
+    #[arg(long, value_enum, default_value_t = Recipe::Lesson)]
+    recipe: Recipe,
+    /// Episodes to run at most.
+    #[arg(long, default_value_t = 1000)]
+    episodes: usize,
+    /// The seed of the first run.
+    #[arg(long, default_value_t = 0)]
+    seed: u64,
+    /// Independent runs, with seeds seed, seed+1, ...
+    #[arg(long, default_value_t = 1)]
+    runs: u64,
+    /// One line per run: {"seed","solved_after","episodes_run","env_steps","mean_every_100"}.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Runs a CartPole subcommand.
+pub fn run(command: CartpoleCommand) -> Result<(), CliError> {
+    match command {
+        CartpoleCommand::Trace(args) => trace(args),
+        CartpoleCommand::Random(args) => random(args),
+        CartpoleCommand::Dqn(args) => dqn(args),
+    }
+}
+
+fn parse_state(text: &str) -> Result<[f64; 4], CliError> {
+    let values: Vec<f64> = text
+        .split(',')
+        .map(|v| v.trim().parse::<f64>())
+        .collect::<Result<_, _>>()
+        .map_err(|_| {
+            CliError::usage(format!(
+                "--state {text:?}: expected four numbers x,x_dot,theta,theta_dot"
+            ))
+        })?;
+    let state: [f64; 4] = values.try_into().map_err(|v: Vec<f64>| {
+        CliError::usage(format!("--state needs 4 numbers, got {}", v.len()))
+    })?;
+    if state.iter().any(|v| !v.is_finite()) {
+        return Err(CliError::usage("--state: every number must be finite"));
+    }
+    Ok(state)
+}
+
+fn parse_actions(text: &str) -> Result<Vec<Push>, CliError> {
+    text.chars()
+        .enumerate()
+        .map(|(i, c)| match c {
+            '0' => Ok(Push::Left),
+            '1' => Ok(Push::Right),
+            other => Err(CliError::usage(format!(
+                "--actions: character {} is {other:?}; use 0 (left) and 1 (right)",
+                i + 1
+            ))),
+        })
+        .collect()
+}
+
+fn time_limit(max_steps: usize) -> Result<NonZeroUsize, CliError> {
+    NonZeroUsize::new(max_steps)
+        .ok_or_else(|| CliError::usage("the time limit must be at least 1 step"))
+}
+
+fn trace(args: TraceArgs) -> Result<(), CliError> {
+    let state = parse_state(&args.state)?;
+    let actions = parse_actions(&args.actions)?;
+    let mut env = TimeLimit::new(CartPole::default(), time_limit(args.max_steps)?);
+    env.inner_mut().set_state(state);
+    // Stepping draws nothing; the RNG is there for the trait.
+    let mut rng = Pcg64::seed_from_u64(0);
+    let mut out = stdout();
+    for (t, action) in actions.into_iter().enumerate() {
+        let step = env.step(action, &mut rng);
+        let line = json!({
+            "t": t + 1,
+            "obs": step.observation,
+            "reward": step.reward,
+            "terminated": step.terminated,
+            "truncated": step.truncated,
+        });
+        json_line(&mut out, &line)?;
+        if step.truncated {
+            break;
+        }
+    }
+    out.flush()?;
+    Ok(())
+}
+
+fn random(args: RandomArgs) -> Result<(), CliError> {
+    if args.episodes == 0 {
+        return Err(CliError::usage("--episodes must be at least 1"));
+    }
+    let mut rng = Pcg64::seed_from_u64(args.seed);
+    let mut env = TimeLimit::new(CartPole::default(), time_limit(500)?);
+    let mut env_steps = 0u64;
+    for _ in 0..args.episodes {
+        env.reset(&mut rng);
+        loop {
+            let action = if integers(&mut rng, NonZeroU64::MIN.saturating_add(1)) == 1 {
+                Push::Right
+            } else {
+                Push::Left
+            };
+            let step = env.step(action, &mut rng);
+            env_steps += 1;
+            if step.terminated || step.truncated {
+                break;
+            }
+        }
+    }
+    let mean_length = env_steps as f64 / args.episodes as f64;
+    let mut out = stdout();
+    if args.json {
+        json_line(
+            &mut out,
+            &json!({"episodes": args.episodes, "env_steps": env_steps, "mean_length": mean_length}),
+        )?;
+    } else {
+        writeln!(
+            out,
+            "{} episodes of random pushes (seed {}): {} steps, {} per episode on average.",
+            args.episodes,
+            args.seed,
+            env_steps,
+            python_float(mean_length)
+        )?;
+    }
+    out.flush()?;
+    Ok(())
+}
+
+fn dqn(args: DqnArgs) -> Result<(), CliError> {
+    if args.runs == 0 {
+        return Err(CliError::usage("--runs must be at least 1"));
+    }
+    let mut config = match args.recipe {
+        Recipe::Lesson => DqnConfig::lesson(),
+        Recipe::Improved => DqnConfig::improved(),
+    };
+    config.episodes = args.episodes;
+    config.validate().map_err(CliError::usage)?;
+    let mut out = stdout();
+    let mut solved = Vec::new();
+    for seed in args.seed..args.seed.saturating_add(args.runs) {
+        let mut trainer =
+            DqnTrainer::new(config.clone(), Pcg64::seed_from_u64(seed)).map_err(CliError::usage)?;
+        if !args.json && args.runs > 1 {
+            writeln!(out, "Seed {seed}:")?;
+        }
+        let mut printed = 0;
+        while !trainer.is_finished() {
+            trainer.advance(2_000).map_err(CliError::usage)?;
+            if !args.json {
+                // The lesson prints as it trains.
+                for p in &trainer.progress()[printed..] {
+                    writeln!(
+                        out,
+                        "[Episode {}] - Mean survival time over last 100 episodes was {} ticks.",
+                        p.episode,
+                        python_float(p.mean)
+                    )?;
+                }
+                printed = trainer.progress().len();
+                out.flush()?;
+            }
+        }
+        let outcome = trainer.outcome();
+        solved.push(outcome.solved_after);
+        if args.json {
+            let means: Vec<f64> = outcome.progress.iter().map(|p| p.mean).collect();
+            let line = json!({
+                "seed": seed,
+                "solved_after": outcome.solved_after,
+                "episodes_run": outcome.episodes_run,
+                "env_steps": outcome.env_steps,
+                "mean_every_100": means,
+            });
+            json_line(&mut out, &line)?;
+        } else {
+            // The lesson prints the last episode's index `e`, one less than the episodes run.
+            let last = outcome.episodes_run.saturating_sub(1);
+            match outcome.solved_after {
+                Some(after) => writeln!(out, "Ran {last} episodes. Solved after {after} trials ✔")?,
+                None => writeln!(out, "Did not solve after {last} episodes")?,
+            }
+        }
+    }
+    if !args.json && args.runs > 1 {
+        let mut afters: Vec<usize> = solved.iter().flatten().copied().collect();
+        afters.sort_unstable();
+        writeln!(
+            out,
+            "Solved {} of {} runs; solved after {:?} trials.",
+            afters.len(),
+            solved.len(),
+            afters
+        )?;
+    }
+    out.flush()?;
+    Ok(())
+}
+
+/// A float as Python's `str` prints it: the shortest text that reads back exactly, with `.0`
+/// for whole numbers (`33.0`, `22.06`).
+fn python_float(x: f64) -> String {
+    let text = format!("{x}");
+    if x.is_finite() && !text.contains(['.', 'e']) {
+        format!("{text}.0")
+    } else {
+        text
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn floats_print_as_python_does() {
+        assert_eq!(python_float(33.0), "33.0");
+        assert_eq!(python_float(22.06), "22.06");
+        assert_eq!(python_float(100.47), "100.47");
+        assert_eq!(python_float(0.1 + 0.2), "0.30000000000000004");
+    }
+
+    #[test]
+    fn states_and_actions_are_checked() {
+        assert_eq!(
+            parse_state("0.1,-0.2,0,3e-2").unwrap(),
+            [0.1, -0.2, 0.0, 0.03]
+        );
+        assert!(parse_state("1,2,3").is_err());
+        assert!(parse_state("1,2,x,4").is_err());
+        assert!(parse_state("1,2,inf,4").is_err());
+        assert_eq!(parse_actions("01").unwrap(), [Push::Left, Push::Right]);
+        assert!(parse_actions("012").is_err());
+    }
+}

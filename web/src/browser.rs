@@ -120,3 +120,56 @@ pub fn now_ms() -> f64 {
         .map(|p| p.now())
         .unwrap_or(0.0)
 }
+
+/// Offers `href` (a data URL) as a download named `filename`.
+pub fn download_url(filename: &str, href: &str) {
+    use wasm_bindgen::JsCast;
+    let Some(doc) = window().and_then(|w| w.document()) else {
+        return;
+    };
+    let Ok(a) = doc.create_element("a") else {
+        return;
+    };
+    let Ok(a) = a.dyn_into::<web_sys::HtmlAnchorElement>() else {
+        return;
+    };
+    a.set_href(href);
+    a.set_download(filename);
+    a.click();
+}
+
+/// Offers `text` as a download named `filename` of type `mime`.
+pub fn download_text(filename: &str, mime: &str, text: &str) {
+    let encoded = String::from(js_sys::encode_uri_component(text));
+    download_url(filename, &format!("data:{mime};charset=utf-8,{encoded}"));
+}
+
+/// Reads the first file the input holds as text and hands it to `done` (or the reason it
+/// could not be read).
+pub fn read_file_text(
+    input: &web_sys::HtmlInputElement,
+    done: impl FnOnce(Result<String, String>) + 'static,
+) {
+    use wasm_bindgen::closure::Closure;
+    let Some(file) = input.files().and_then(|f| f.get(0)) else {
+        done(Err("no file was chosen".into()));
+        return;
+    };
+    let done = std::rc::Rc::new(std::cell::RefCell::new(Some(done)));
+    let (ok, err) = (done.clone(), done);
+    let on_text = Closure::once(move |text: JsValue| {
+        if let Some(f) = ok.borrow_mut().take() {
+            f(text
+                .as_string()
+                .ok_or_else(|| "the file is not text".to_string()));
+        }
+    });
+    let on_error = Closure::once(move |_: JsValue| {
+        if let Some(f) = err.borrow_mut().take() {
+            f(Err("the browser could not read the file".into()));
+        }
+    });
+    let _ = file.text().then2(&on_text, &on_error);
+    on_text.forget();
+    on_error.forget();
+}

@@ -1,0 +1,172 @@
+// Q-learning: train live and fast, the chart changes, a shared URL reproduces the run, the
+// frame rate while drawing, persistence across a reload, export and import of the Q-table.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
+import { withApp, waitForApp, seriousAxeViolations } from '../harness.mjs';
+
+const RUN = '?lesson=qlearning&seed=7&map=4x4&slippery=1&alpha=0.1&gamma=0.95&episodes=2000';
+
+/** A cheap fingerprint of a canvas's pixels. */
+const canvasHash = (page, id) => page.evaluate((id) => {
+  const c = document.getElementById(id);
+  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  let h = 0;
+  for (let i = 0; i < d.length; i += 7) h = (h * 31 + d[i]) >>> 0;
+  return h;
+}, id);
+
+/** Clicks Fast and resolves to the wall time until every episode has run. */
+async function trainFast(page, episodes) {
+  return page.evaluate(async (episodes) => {
+    const bar = document.getElementById('q-progress');
+    const button = [...document.querySelectorAll('button')].find((b) => b.textContent === 'Fast');
+    const t0 = performance.now();
+    button.click();
+    await new Promise((resolve) => {
+      const check = () => (Number(bar.dataset.episodes) >= episodes ? resolve() : requestAnimationFrame(check));
+      check();
+    });
+    return performance.now() - t0;
+  }, episodes);
+}
+
+test('fast mode trains 2000 episodes within half a second and the charts change', async (t) => {
+  await withApp(t, RUN, async ({ page, screenshot }) => {
+    await waitForApp(page);
+    const before = await canvasHash(page, 'returns-chart');
+    const ms = await trainFast(page, 2000);
+    t.diagnostic(`2000 episodes in fast mode: ${ms.toFixed(0)} ms wall`);
+    assert.ok(ms < 500, `fast mode took ${ms} ms`);
+    await page.waitForFunction(() => /2000 of 2000 episodes/.test(document.getElementById('q-summary').textContent));
+    assert.notEqual(await canvasHash(page, 'returns-chart'), before, 'the return chart did not change');
+    const summary = await page.locator('#q-summary').innerText();
+    const counts = summary.match(/Goals per tenth: ([\d, ]+)\./)[1].split(', ').map(Number);
+    assert.equal(counts.length, 10);
+    assert.ok(counts[9] > counts[0], `no learning visible: ${counts}`);
+    assert.match(await page.locator('#q-update').innerText(), /old Q[\s\S]*reward[\s\S]*max next Q[\s\S]*new Q/);
+    await screenshot('trained');
+    assert.deepEqual(await seriousAxeViolations(page), []);
+  });
+});
+
+test('a shared URL reproduces the run exactly', async (t) => {
+  const summaries = [];
+  for (let i = 0; i < 2; i += 1) {
+    await withApp(t, RUN.replace('slippery=1', 'slippery=0'), async ({ page }) => {
+      await waitForApp(page);
+      await page.getByRole('button', { name: 'Reset' }).click();
+      await trainFast(page, 2000);
+      summaries.push(await page.locator('#q-summary').innerText());
+    });
+  }
+  assert.match(summaries[0], /2000 of 2000 episodes/);
+  assert.equal(summaries[1], summaries[0]);
+});
+
+test('training with drawing keeps 55 frames per second or more', async (t) => {
+  await withApp(t, '?lesson=qlearning&seed=3&slippery=1&speed=1000&episodes=20000', async ({ page }) => {
+    await waitForApp(page);
+    await page.getByRole('button', { name: 'Train' }).click();
+    const fps = await page.evaluate(() => new Promise((resolve) => {
+      const stamps = [];
+      const tick = (t) => {
+        stamps.push(t);
+        if (t - stamps[0] < 2000) requestAnimationFrame(tick);
+        else resolve((stamps.length - 1) / ((t - stamps[0]) / 1000));
+      };
+      requestAnimationFrame(tick);
+    }));
+    t.diagnostic(`frame rate while training with drawing: ${fps.toFixed(1)} fps`);
+    const episodes = Number(await page.locator('#q-progress').getAttribute('data-episodes'));
+    assert.ok(episodes > 0, 'training did not advance');
+    assert.ok(fps >= 55, `only ${fps} fps`);
+    await page.getByRole('button', { name: 'Pause' }).click();
+  });
+});
+
+test('Step shows one update with its numbers on the grid and in words', async (t) => {
+  await withApp(t, '?lesson=qlearning&seed=1&slippery=0', async ({ page }) => {
+    await waitForApp(page);
+    await page.getByRole('button', { name: 'Reset' }).click();
+    await page.getByRole('button', { name: 'Step' }).focus();
+    await page.keyboard.press('Enter');
+    const text = await page.locator('#q-update').innerText();
+    assert.match(text, /Episode 1, step 1: in row 1, column 1/);
+    assert.equal(await page.locator('[data-field="old-q"]').innerText(), '0.0000');
+    assert.equal(await page.locator('[data-field="new-q"]').innerText(), '0.0000');
+  });
+});
+
+test('the trained table survives a reload; Reset forgets it', async (t) => {
+  await withApp(t, '?lesson=qlearning&seed=5&slippery=0&episodes=300', async ({ page }) => {
+    await waitForApp(page);
+    await trainFast(page, 300);
+    const summary = await page.locator('#q-summary').innerText();
+    await page.reload();
+    await waitForApp(page);
+    assert.match(await page.locator('.q-widget .note').innerText(), /restored from your last visit/);
+    assert.match(await page.locator('#q-summary').innerText(), /300 of 300 episodes/);
+    assert.equal((await page.locator('#q-summary').innerText()).split('.')[1], summary.split('.')[1]);
+    await page.getByRole('button', { name: 'Reset' }).click();
+    await page.reload();
+    await waitForApp(page);
+    assert.equal(await page.locator('.q-widget .note').count(), 0);
+  });
+});
+
+test('export the returns, chart and Q-table; import checks the file', async (t) => {
+  await withApp(t, '?lesson=qlearning&seed=8&slippery=0&episodes=400', async ({ page }) => {
+    await waitForApp(page);
+    await trainFast(page, 400);
+    const save = async (name) => {
+      const [download] = await Promise.all([page.waitForEvent('download'), page.getByRole('button', { name }).click()]);
+      return readFile(await download.path());
+    };
+    const csv = (await save('Export returns (CSV)')).toString();
+    assert.equal(csv.split('\n')[0], 'episode,return,moving_average_50');
+    assert.equal(csv.trim().split('\n').length, 401);
+    const png = await save('Export chart (PNG)');
+    assert.deepEqual([...png.subarray(1, 4)], [0x50, 0x4e, 0x47]);
+    const json = (await save('Export Q-table (JSON)')).toString();
+    assert.equal(JSON.parse(json).q.length, 16);
+
+    const input = page.getByLabel('Import a Q-table (JSON)');
+    const summary = await page.locator('#q-summary').innerText();
+    const tryFile = async (name, text) => {
+      await input.setInputFiles({ name, mimeType: 'application/json', buffer: Buffer.from(text) });
+      await page.waitForFunction(() => document.getElementById('q-import-message').textContent.length > 0);
+      const message = await page.locator('#q-import-message').innerText();
+      await page.evaluate(() => { document.getElementById('q-import-message').textContent = ''; });
+      return message;
+    };
+    assert.match(await tryFile('broken.json', '{"format": "icepole-q-table", '), /Nothing was imported: the file is not a Q-table file/);
+    const other = JSON.parse(json);
+    other.map = 'SFFF,FHFH,FFFH,HFFF';
+    assert.match(await tryFile('other.json', JSON.stringify(other)), /Nothing was imported: the table was learnt on the map SFFF,FHFH,FFFH,HFFF/);
+    const short = JSON.parse(json);
+    short.q[3] = [0, 0];
+    assert.match(await tryFile('short.json', JSON.stringify(short)), /row 3 has 2 values, not 4/);
+    assert.equal(await page.locator('#q-summary').innerText(), summary, 'a refused file changed the page');
+    assert.match(await tryFile('good.json', json), /Imported the Q-table from good\.json/);
+    assert.match(await page.locator('.q-widget .note').innerText(), /imported from good\.json/);
+  });
+});
+
+test('several seeds, slippery and firm ice side by side', async (t) => {
+  await withApp(t, '?lesson=qlearning&seed=1&episodes=1000', async ({ page, screenshot }) => {
+    await waitForApp(page);
+    const before = await canvasHash(page, 'band-firm');
+    await page.getByLabel('Seeds per side').fill('4');
+    await page.getByLabel('Seeds per side').press('Tab');
+    await page.getByRole('button', { name: 'Compare' }).click();
+    await page.waitForFunction(() => Number(document.getElementById('compare-progress').value) >= 1, null, { timeout: 20_000 });
+    await page.waitForFunction(() => /Firm ice: 4 runs/.test(document.querySelector('.compare').textContent));
+    assert.notEqual(await canvasHash(page, 'band-firm'), before);
+    const text = await page.locator('.compare').innerText();
+    const goals = (name) => Number(text.match(new RegExp(`${name}: 4 runs, on average ([\\d.]+) goals`))[1]);
+    assert.ok(goals('Firm ice') > goals('Slippery ice'), text);
+    await page.locator('.compare').scrollIntoViewIfNeeded();
+    await screenshot('compare');
+  });
+});

@@ -269,12 +269,10 @@ impl<R: Rng> DqnTrainer<R> {
                 min.max(self.lesson_epsilon.min(log_term))
             }
             EpsilonSchedule::LinearPerStep { start, end, steps } => {
-                let fraction = if steps == 0 {
-                    1.0
-                } else {
-                    (self.env_steps as f64 / steps as f64).min(1.0)
-                };
-                start + fraction * (end - start)
+                if self.env_steps >= steps as u64 {
+                    return end;
+                }
+                start + (self.env_steps as f64 / steps as f64) * (end - start)
             }
         }
     }

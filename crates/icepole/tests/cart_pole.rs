@@ -163,3 +163,94 @@ fn bad_actions_and_bounds_are_typed_errors() {
     assert!(err.to_string().contains("low <= high"), "{err}");
     assert_eq!(ResetBounds::new(-0.1, 0.1).unwrap().high, 0.1);
 }
+
+#[test]
+fn seeded_resets_match_gymnasium() {
+    use icepole::rng::Pcg64;
+    use rand_core::SeedableRng;
+    let resets = golden("cartpole_resets.json");
+    for case in resets.as_array().unwrap() {
+        let seed = case["seed"].as_u64().unwrap();
+        let bounds = ResetBounds::new(
+            case["low"].as_f64().unwrap(),
+            case["high"].as_f64().unwrap(),
+        )
+        .unwrap();
+        let mut env = CartPole::new(CartPoleConfig {
+            reset_bounds: bounds,
+            ..CartPoleConfig::default()
+        });
+        let mut rng = Pcg64::seed_from_u64(seed);
+        assert_eq!(env.reset(&mut rng), f32s(&case["obs"]), "seed {seed}");
+        assert_eq!(
+            env.state(),
+            f64s::<4>(&case["state"]),
+            "seed {seed}: the state is exact"
+        );
+        assert_eq!(
+            env.reset(&mut rng),
+            f32s(&case["next_obs"]),
+            "seed {seed}: the generator continues"
+        );
+    }
+    // Gymnasium's docstring: seed 123 with bounds ±0.1.
+    let mut env = CartPole::new(CartPoleConfig {
+        reset_bounds: ResetBounds::new(-0.1, 0.1).unwrap(),
+        ..CartPoleConfig::default()
+    });
+    let obs = env.reset(&mut Pcg64::seed_from_u64(123));
+    // The docstring prints 8 significant digits.
+    let doc = [0.03647037, -0.0892358, -0.05592803, -0.06312564];
+    assert!(obs.iter().zip(doc).all(|(o, d): (&f32, f64)| (f64::from(*o) - d).abs() < 5e-9), "{obs:?}");
+    // The default ±0.05 gives exactly half, from the same draws.
+    let half = CartPole::default().reset(&mut Pcg64::seed_from_u64(123));
+    assert_eq!(half, obs.map(|v| v / 2.0));
+}
+
+#[test]
+fn v0_and_v1_truncate_at_200_and_500() {
+    use icepole::env::space::{Space, Spaces};
+    let traces = golden("cartpole_traces.json");
+    for trace in traces
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|t| t["steps"].as_array().unwrap().len() >= 200)
+    {
+        let mut env = if trace["env_id"] == "CartPole-v0" {
+            CartPole::v0()
+        } else {
+            CartPole::v1()
+        };
+        env.inner_mut().set_state(f64s(&trace["state"]));
+        let steps = trace["steps"].as_array().unwrap();
+        for (step, action) in steps.iter().zip(trace["actions"].as_str().unwrap().chars()) {
+            let push = if action == '1' {
+                Push::Right
+            } else {
+                Push::Left
+            };
+            let got = env.step(push, &mut NoDraws);
+            assert_eq!(
+                got.truncated,
+                step["truncated"].as_bool().unwrap(),
+                "t={}",
+                step["t"]
+            );
+            assert_eq!(got.observation, f32s(&step["obs"]));
+        }
+        assert_eq!(env.elapsed_steps(), env.max_episode_steps());
+    }
+    assert_eq!(CartPole::v0().max_episode_steps(), 200);
+    assert_eq!(CartPole::v1().max_episode_steps(), 500);
+    let env = CartPole::default();
+    assert_eq!(env.action_space().to_string(), "Discrete(2)");
+    match env.observation_space() {
+        Space::Box(b) => {
+            assert_eq!(b.high()[0], 4.8f32 as f64);
+            assert_eq!(b.high()[2], 0.41887903f32 as f64);
+            assert!(b.high()[1].is_infinite() && b.low()[3] == f64::NEG_INFINITY);
+        }
+        other => panic!("{other:?}"),
+    }
+}

@@ -71,7 +71,12 @@ mod config;
 
 pub use config::{CartPoleConfig, CartPoleError, Integrator, Push, ResetBounds};
 
+use super::space::{BoxSpace, Discrete, Space, Spaces};
+use super::time_limit::TimeLimit;
 use super::{Environment, Step};
+use crate::rng::uniform;
+use alloc::vec::Vec;
+use core::num::NonZeroUsize;
 use rand_core::Rng;
 
 /// Gravity, m/s².
@@ -105,6 +110,14 @@ pub const OBSERVATION_HIGH: [f32; 4] = [
 pub const ACTION_COUNT: usize = 2;
 /// Frames per second of Gymnasium's renderer (one step is [`TAU`] seconds).
 pub const RENDER_FPS: u32 = 50;
+/// CartPole-v0's time limit.
+pub const V0_MAX_EPISODE_STEPS: usize = 200;
+/// CartPole-v0's reward threshold (its registration; the docstring's 200 is not what it uses).
+pub const V0_REWARD_THRESHOLD: f64 = 195.0;
+/// CartPole-v1's time limit.
+pub const V1_MAX_EPISODE_STEPS: usize = 500;
+/// CartPole-v1's reward threshold.
+pub const V1_REWARD_THRESHOLD: f64 = 475.0;
 
 /// Gymnasium's CartPole (see the [module documentation](self)).
 #[derive(Debug, Clone, PartialEq)]
@@ -129,6 +142,26 @@ impl CartPole {
             state: [0.0; 4],
             steps_beyond_terminated: None,
         }
+    }
+
+    /// `gym.make("CartPole-v0")`: the default CartPole under a 200-step time limit.
+    pub fn v0() -> TimeLimit<CartPole> {
+        Self::with_time_limit(CartPoleConfig::default(), V0_MAX_EPISODE_STEPS)
+    }
+
+    /// `gym.make("CartPole-v1")`: the default CartPole under a 500-step time limit.
+    pub fn v1() -> TimeLimit<CartPole> {
+        Self::with_time_limit(CartPoleConfig::default(), V1_MAX_EPISODE_STEPS)
+    }
+
+    /// A CartPole with `config` under a time limit of `max_episode_steps` (at least 1; 0 is
+    /// taken as 1).
+    pub fn with_time_limit(
+        config: CartPoleConfig,
+        max_episode_steps: usize,
+    ) -> TimeLimit<CartPole> {
+        let limit = NonZeroUsize::new(max_episode_steps).unwrap_or(NonZeroUsize::MIN);
+        TimeLimit::new(Self::new(config), limit)
     }
 
     /// The settings this environment runs with.
@@ -222,9 +255,7 @@ impl Environment for CartPole {
     fn reset<R: Rng + ?Sized>(&mut self, rng: &mut R) -> [f32; 4] {
         let ResetBounds { low, high } = self.config.reset_bounds;
         // NumPy's `uniform(low, high, size=4)`: one double per element, in order.
-        let mut draw =
-            || low + (high - low) * ((rng.next_u64() >> 11) as f64 * (1.0 / 9007199254740992.0));
-        self.state = [draw(), draw(), draw(), draw()];
+        self.state = core::array::from_fn(|_| uniform(rng, low, high));
         self.steps_beyond_terminated = None;
         self.observation()
     }
@@ -238,6 +269,25 @@ impl Environment for CartPole {
             reward,
             terminated,
             truncated: false,
+        }
+    }
+}
+
+impl Spaces for CartPole {
+    /// `Discrete(2)`.
+    fn action_space(&self) -> Space {
+        Space::Discrete(
+            Discrete::new(ACTION_COUNT).unwrap_or(Discrete::from_nonzero(NonZeroUsize::MIN)),
+        )
+    }
+
+    /// `Box(-high, high, (4,), float32)` with high = [4.8, inf, 24° in radians, inf].
+    fn observation_space(&self) -> Space {
+        let high: Vec<f64> = OBSERVATION_HIGH.iter().map(|&h| f64::from(h)).collect();
+        let low = high.iter().map(|h| -h).collect();
+        match BoxSpace::new(low, high) {
+            Some(space) => Space::Box(space),
+            None => unreachable!("the bounds are ordered"),
         }
     }
 }

@@ -5,13 +5,13 @@ use super::config::{DqnConfig, EpsilonSchedule, TargetNetwork, TrainSchedule};
 use super::learn::{Learner, argmax};
 use super::replay::{ReplayBuffer, Transition};
 use crate::env::Environment;
-use crate::env::cart_pole::{CartPole, Push};
+use crate::env::cart_pole::{CartPole, CartPoleConfig, Push};
 use crate::env::time_limit::TimeLimit;
 use crate::nn::{Activations, Adam, AdamConfig, Matrix, Mlp, NnError};
 use crate::rng::{integers, random_f64};
 use alloc::collections::VecDeque;
 use alloc::vec::Vec;
-use core::num::{NonZeroU64, NonZeroUsize};
+use core::num::NonZeroU64;
 use rand_core::Rng;
 
 /// A progress line of the lesson: the trailing mean after episode `episode` (every 100th).
@@ -72,8 +72,7 @@ impl<R: Rng> DqnTrainer<R> {
         let online = Mlp::new(&config.layer_sizes(), &mut rng)?;
         let target = (config.target_network != TargetNetwork::None).then(|| online.clone());
         let adam = Adam::new(AdamConfig::with_lr(config.learning_rate))?;
-        let limit = NonZeroUsize::new(config.max_episode_steps).unwrap_or(NonZeroUsize::MIN);
-        let mut env = TimeLimit::new(CartPole::default(), limit);
+        let mut env = CartPole::with_time_limit(CartPoleConfig::default(), config.max_episode_steps);
         let observation = env.reset(&mut rng);
         Ok(Self {
             replay: ReplayBuffer::new(config.replay_capacity),

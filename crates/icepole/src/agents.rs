@@ -8,7 +8,8 @@ pub mod random;
 pub mod value_iteration;
 
 pub use q_learning::{
-    Exploration, QLearning, QLearningConfig, QLearningError, QUpdate, bucket_goal_counts,
+    Exploration, NoiseSampler, QLearning, QLearningConfig, QLearningError, QUpdate,
+    bucket_goal_counts,
 };
 pub use q_table::{QTable, argmax};
 pub use random::RandomAgent;

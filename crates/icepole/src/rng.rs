@@ -9,7 +9,8 @@
 //! | [`random_f64`] | `rng.random()` |
 //! | [`uniform`] | `rng.uniform(low, high)` |
 //! | [`integers`] | `rng.integers(n)` (so `Discrete(n).sample()`) |
-//! | [`standard_normal`] | not `rng.standard_normal()`: see its docs |
+//! | [`NormalSampler`] | legacy `np.random.RandomState(PCG64(seed)).randn()` |
+//! | [`Ziggurat`] | none: a faster normal sampler of icepole's own |
 //!
 //! ```
 //! use icepole::rng::{Pcg64, random_f64};
@@ -23,7 +24,9 @@
 mod distributions;
 mod pcg64;
 mod seed_sequence;
+mod ziggurat;
 
 pub use distributions::{NormalSampler, integers, random_f64, standard_normal, uniform};
 pub use pcg64::Pcg64;
 pub use seed_sequence::SeedSequence;
+pub use ziggurat::Ziggurat;

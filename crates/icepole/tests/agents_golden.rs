@@ -1,7 +1,9 @@
 //! Q-learning and value iteration against the lesson's loop and a value iteration run in
 //! Python on Gymnasium's P (golden/frozenlake_qlearning.json, frozenlake_value_iteration.json).
 
-use icepole::agents::{QLearning, QLearningConfig, bucket_goal_counts, discounted, finite_horizon};
+use icepole::agents::{
+    NoiseSampler, QLearning, QLearningConfig, bucket_goal_counts, discounted, finite_horizon,
+};
 use icepole::env::frozen_lake::FrozenLake;
 use icepole::rng::Pcg64;
 use rand_core::SeedableRng;
@@ -27,7 +29,11 @@ fn q_learning_reproduces_the_lessons_loop_on_gymnasium() {
         let slippery = case["slippery"].as_bool().unwrap();
         let seed = case["seed"].as_u64().unwrap();
         let env = FrozenLake::four_by_four(slippery).with_time_limit();
-        let mut run = QLearning::new(env, QLearningConfig::lesson()).unwrap();
+        let config = QLearningConfig {
+            noise_sampler: NoiseSampler::LegacyPolar,
+            ..QLearningConfig::lesson()
+        };
+        let mut run = QLearning::new(env, config).unwrap();
         run.run(&mut Pcg64::seed_from_u64(seed));
         let context = format!("slippery={slippery} seed={seed}");
         assert_eq!(

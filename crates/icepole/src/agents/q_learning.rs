@@ -2,7 +2,7 @@
 
 mod config;
 
-pub use config::{Exploration, QLearningConfig, QLearningError};
+pub use config::{Exploration, NoiseSampler, QLearningConfig, QLearningError};
 
 use alloc::vec::Vec;
 use core::num::NonZeroU64;
@@ -11,7 +11,40 @@ use rand_core::Rng;
 
 use super::{QTable, argmax};
 use crate::mdp::TabularEnvironment;
-use crate::rng::{NormalSampler, integers, random_f64};
+use crate::rng::{NormalSampler, Ziggurat, integers, random_f64};
+
+/// The state of the noise sampler a run draws from.
+#[derive(Debug, Clone)]
+enum Noise {
+    Ziggurat(Ziggurat),
+    LegacyPolar(NormalSampler),
+}
+
+impl Noise {
+    fn new(sampler: NoiseSampler) -> Self {
+        match sampler {
+            NoiseSampler::Ziggurat => Self::Ziggurat(Ziggurat::new()),
+            NoiseSampler::LegacyPolar => Self::LegacyPolar(NormalSampler::new()),
+        }
+    }
+
+    /// Fills `scores` with `q + z * scale`, one standard normal `z` per action, in order.
+    #[inline]
+    fn perturb<R: Rng + ?Sized>(&mut self, q: &[f64], scale: f64, scores: &mut [f64], rng: &mut R) {
+        match self {
+            Self::Ziggurat(z) => {
+                for (score, &q) in scores.iter_mut().zip(q) {
+                    *score = q + z.sample(rng) * scale;
+                }
+            }
+            Self::LegacyPolar(normal) => {
+                for (score, &q) in scores.iter_mut().zip(q) {
+                    *score = q + normal.sample(rng) * scale;
+                }
+            }
+        }
+    }
+}
 
 /// What one environment step taught the table, for showing the update as it happens.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -49,9 +82,10 @@ pub struct QUpdate {
 /// episode's return. The episode ends when the step is terminated or truncated.
 ///
 /// All draws come from the RNG passed to each call, in this order: the reset's draw, then
-/// per step the exploration draws and the environment's draw. With the lesson's noise rule
-/// and `Pcg64::seed_from_u64(seed)`, this reproduces Gymnasium plus NumPy's legacy
-/// `randn` sharing one `PCG64(seed)` (scripts/gymnasium_golden.py checks it).
+/// per step the exploration draws and the environment's draw. With the lesson's noise rule,
+/// [`NoiseSampler::LegacyPolar`] and `Pcg64::seed_from_u64(seed)`, this reproduces Gymnasium
+/// plus NumPy's legacy `randn` sharing one `PCG64(seed)` (scripts/gymnasium_golden.py
+/// checks it).
 ///
 /// ```
 /// use icepole::agents::{QLearning, QLearningConfig, bucket_goal_counts};
@@ -74,7 +108,7 @@ pub struct QLearning<E: TabularEnvironment> {
     env: E,
     config: QLearningConfig,
     q: QTable,
-    normal: NormalSampler,
+    noise: Noise,
     /// The current episode's index (equals the number of finished episodes).
     episode: usize,
     /// The agent's state, or `None` when the next step must reset first.
@@ -99,7 +133,7 @@ impl<E: TabularEnvironment> QLearning<E> {
             env,
             config,
             q: QTable::zeros(n_states, n_actions),
-            normal: NormalSampler::new(),
+            noise: Noise::new(config.noise_sampler),
             episode: 0,
             state: None,
             t: 0,
@@ -133,7 +167,10 @@ impl<E: TabularEnvironment> QLearning<E> {
         let max_next_q = self.q.max(step.observation);
         let new_q = (1.0 - alpha) * old_q + alpha * (step.reward + gamma * max_next_q);
         self.q.set(state, action_index, new_q);
-        self.discounted_return += step.reward * libm::pow(gamma, self.t as f64);
+        // `pow` only when it matters: adding `0 * gamma^t` changes nothing, and most steps pay 0.
+        if step.reward != 0.0 {
+            self.discounted_return += step.reward * libm::pow(gamma, self.t as f64);
+        }
         let update = QUpdate {
             episode: self.episode,
             t: self.t,
@@ -187,9 +224,7 @@ impl<E: TabularEnvironment> QLearning<E> {
         match self.config.exploration {
             Exploration::LessonNoise => {
                 let scale = 1.0 / (self.episode as f64 / 10.0 + 1.0);
-                for (score, &q) in self.scores.iter_mut().zip(row) {
-                    *score = q + self.normal.sample(rng) * scale;
-                }
+                self.noise.perturb(row, scale, &mut self.scores, rng);
                 argmax(&self.scores)
             }
             Exploration::EpsilonGreedy { epsilon } => {

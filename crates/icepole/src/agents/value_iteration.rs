@@ -86,19 +86,50 @@ impl fmt::Display for ValueIterationError {
 
 impl core::error::Error for ValueIterationError {}
 
-/// One Bellman backup of every state-action pair into `q` (row-major), from `values`.
-fn backup(mdp: &Mdp, gamma: f64, values: &[f64], q: &mut [f64]) {
-    for (slot, outcomes) in q.iter_mut().zip(mdp.all_outcomes()) {
-        let mut total = 0.0;
-        for t in outcomes {
-            let future = if t.terminated {
-                0.0
-            } else {
-                gamma * values[t.next_state]
-            };
-            total += t.probability * (t.reward + future);
+/// The table flattened for fast sweeps: outcome `k` of pair `pair` is at
+/// `starts[pair] + k`. `continues` is 0 for a terminal outcome and 1 otherwise, so
+/// `reward + continues * (gamma * V)` is bit for bit `reward + (terminated ? 0 : gamma * V)`.
+struct FlatTable {
+    starts: Vec<usize>,
+    probability: Vec<f64>,
+    next_state: Vec<usize>,
+    reward: Vec<f64>,
+    continues: Vec<f64>,
+}
+
+impl FlatTable {
+    fn new(mdp: &Mdp) -> Self {
+        let mut table = Self {
+            starts: Vec::with_capacity(mdp.all_outcomes().len() + 1),
+            probability: Vec::new(),
+            next_state: Vec::new(),
+            reward: Vec::new(),
+            continues: Vec::new(),
+        };
+        table.starts.push(0);
+        for outcomes in mdp.all_outcomes() {
+            for t in outcomes {
+                table.probability.push(t.probability);
+                table.next_state.push(t.next_state);
+                table.reward.push(t.reward);
+                table.continues.push(if t.terminated { 0.0 } else { 1.0 });
+            }
+            table.starts.push(table.probability.len());
         }
-        *slot = total;
+        table
+    }
+
+    /// One Bellman backup of every state-action pair into `q` (row-major), from `values`:
+    /// `q(s, a) = sum p (r + gamma V(s'))`, summed in table order.
+    fn backup(&self, gamma: f64, values: &[f64], q: &mut [f64]) {
+        for (slot, bounds) in q.iter_mut().zip(self.starts.windows(2)) {
+            let mut total = 0.0;
+            for k in bounds[0]..bounds[1] {
+                let future = self.continues[k] * (gamma * values[self.next_state[k]]);
+                total += self.probability[k] * (self.reward[k] + future);
+            }
+            *slot = total;
+        }
     }
 }
 
@@ -124,8 +155,9 @@ pub fn finite_horizon(mdp: &Mdp, horizon: usize) -> Solution {
     let n_actions = mdp.n_actions();
     let mut values = vec![0.0; mdp.n_states()];
     let mut q = vec![0.0; mdp.n_states() * n_actions];
+    let table = FlatTable::new(mdp);
     for _ in 0..horizon {
-        backup(mdp, 1.0, &values, &mut q);
+        table.backup(1.0, &values, &mut q);
         maximise(&q, n_actions, &mut values);
     }
     Solution {
@@ -146,11 +178,12 @@ pub fn discounted(mdp: &Mdp, gamma: f64) -> Result<Solution, ValueIterationError
     let mut values = vec![0.0; mdp.n_states()];
     let mut q = vec![0.0; mdp.n_states() * n_actions];
     let mut last_change = f64::INFINITY;
+    let table = FlatTable::new(mdp);
     for sweep in 1..=MAX_SWEEPS {
-        backup(mdp, gamma, &values, &mut q);
+        table.backup(gamma, &values, &mut q);
         last_change = maximise(&q, n_actions, &mut values);
         if last_change < TOLERANCE {
-            backup(mdp, gamma, &values, &mut q);
+            table.backup(gamma, &values, &mut q);
             return Ok(Solution {
                 values,
                 policy: greedy(&q, n_actions),

@@ -16,6 +16,19 @@ pub enum Exploration {
     },
 }
 
+/// Which standard normal sampler draws [`Exploration::LessonNoise`]'s noise. Both are exact
+/// normal distributions; they differ in speed and in which reference they reproduce.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum NoiseSampler {
+    /// [`Ziggurat`](crate::rng::Ziggurat): about four times faster. The default.
+    #[default]
+    Ziggurat,
+    /// [`NormalSampler`](crate::rng::NormalSampler), the polar method of NumPy's legacy
+    /// `randn`, which the lesson calls: with it a run reproduces, draw for draw, the lesson's
+    /// loop on Gymnasium with `randn` and the environment sharing one `PCG64(seed)`.
+    LegacyPolar,
+}
+
 /// Q-learning's settings. [`QLearningConfig::lesson`] is the lesson's.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct QLearningConfig {
@@ -27,6 +40,8 @@ pub struct QLearningConfig {
     pub episodes: usize,
     /// How actions are chosen.
     pub exploration: Exploration,
+    /// The normal sampler behind [`Exploration::LessonNoise`].
+    pub noise_sampler: NoiseSampler,
 }
 
 impl Default for QLearningConfig {
@@ -37,13 +52,15 @@ impl Default for QLearningConfig {
 }
 
 impl QLearningConfig {
-    /// The lesson's settings: `alpha` 0.1, `gamma` 0.95, 2000 episodes, its noise rule.
+    /// The lesson's settings: `alpha` 0.1, `gamma` 0.95, 2000 episodes, its noise rule (drawn
+    /// by the ziggurat).
     pub const fn lesson() -> Self {
         Self {
             alpha: 0.1,
             gamma: 0.95,
             episodes: 2000,
             exploration: Exploration::LessonNoise,
+            noise_sampler: NoiseSampler::Ziggurat,
         }
     }
 

@@ -2,7 +2,12 @@
 // agent, maps (named, random, typed with the core's messages) and the text render.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { withApp, waitForApp, seriousAxeViolations } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser } from '../harness.mjs';
+
+// Start the server and the browser at the top level, so their `after` hooks close them when
+// the whole file is done rather than after the first test.
+await appBaseUrl();
+await browser();
 
 /** RGB of the canvas pixel at the centre of `state`'s cell (the grid fills the square canvas). */
 async function cellPixel(page, state, cols, dx = 0, dy = 0) {
@@ -61,7 +66,7 @@ test('the random agent plays, pauses, steps and resets', async (t) => {
     assert.equal(await page.locator('.tally').innerText(), paused, 'nothing moves while paused');
     await page.getByRole('button', { name: 'Reset' }).click();
     assert.match(await page.locator('.tally').innerText(), /Episodes finished: 0\./);
-    await page.getByRole('button', { name: 'Step' }).click();
+    await page.getByRole('button', { name: 'Step', exact: true }).click();
     assert.match(await page.locator('#lake-status').innerText(), /^Step 1\./);
   });
 });

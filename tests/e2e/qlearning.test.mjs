@@ -3,7 +3,12 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { withApp, waitForApp, seriousAxeViolations } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser } from '../harness.mjs';
+
+// Start the server and the browser at the top level, so their `after` hooks close them when
+// the whole file is done rather than after the first test.
+await appBaseUrl();
+await browser();
 
 const RUN = '?lesson=qlearning&seed=7&map=4x4&slippery=1&alpha=0.1&gamma=0.95&episodes=2000';
 
@@ -89,7 +94,7 @@ test('Step shows one update with its numbers on the grid and in words', async (t
   await withApp(t, '?lesson=qlearning&seed=1&slippery=0', async ({ page }) => {
     await waitForApp(page);
     await page.getByRole('button', { name: 'Reset' }).click();
-    await page.getByRole('button', { name: 'Step' }).focus();
+    await page.getByRole('button', { name: 'Step', exact: true }).focus();
     await page.keyboard.press('Enter');
     const text = await page.locator('#q-update').innerText();
     assert.match(text, /Episode 1, step 1: in row 1, column 1/);
@@ -105,13 +110,13 @@ test('the trained table survives a reload; Reset forgets it', async (t) => {
     const summary = await page.locator('#q-summary').innerText();
     await page.reload();
     await waitForApp(page);
-    assert.match(await page.locator('.q-widget .note').innerText(), /restored from your last visit/);
+    assert.match(await page.locator('#q-origin').innerText(), /restored from your last visit/);
     assert.match(await page.locator('#q-summary').innerText(), /300 of 300 episodes/);
     assert.equal((await page.locator('#q-summary').innerText()).split('.')[1], summary.split('.')[1]);
     await page.getByRole('button', { name: 'Reset' }).click();
     await page.reload();
     await waitForApp(page);
-    assert.equal(await page.locator('.q-widget .note').count(), 0);
+    assert.equal(await page.locator('#q-origin').count(), 0);
   });
 });
 
@@ -134,11 +139,10 @@ test('export the returns, chart and Q-table; import checks the file', async (t) 
     const input = page.getByLabel('Import a Q-table (JSON)');
     const summary = await page.locator('#q-summary').innerText();
     const tryFile = async (name, text) => {
+      const before = await page.locator('#q-import-message').textContent();
       await input.setInputFiles({ name, mimeType: 'application/json', buffer: Buffer.from(text) });
-      await page.waitForFunction(() => document.getElementById('q-import-message').textContent.length > 0);
-      const message = await page.locator('#q-import-message').innerText();
-      await page.evaluate(() => { document.getElementById('q-import-message').textContent = ''; });
-      return message;
+      await page.waitForFunction((before) => document.getElementById('q-import-message').textContent !== before, before);
+      return page.locator('#q-import-message').innerText();
     };
     assert.match(await tryFile('broken.json', '{"format": "icepole-q-table", '), /Nothing was imported: the file is not a Q-table file/);
     const other = JSON.parse(json);
@@ -149,7 +153,7 @@ test('export the returns, chart and Q-table; import checks the file', async (t) 
     assert.match(await tryFile('short.json', JSON.stringify(short)), /row 3 has 2 values, not 4/);
     assert.equal(await page.locator('#q-summary').innerText(), summary, 'a refused file changed the page');
     assert.match(await tryFile('good.json', json), /Imported the Q-table from good\.json/);
-    assert.match(await page.locator('.q-widget .note').innerText(), /imported from good\.json/);
+    assert.match(await page.locator('#q-origin').innerText(), /imported from good\.json/);
   });
 });
 

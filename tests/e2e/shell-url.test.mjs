@@ -2,7 +2,12 @@
 // mode, the Share panel, replaceState on change, the phone layout and the render time.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { withApp, waitForApp, seriousAxeViolations } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser } from '../harness.mjs';
+
+// Start the server and the browser at the top level, so their `after` hooks close them when
+// the whole file is done rather than after the first test.
+await appBaseUrl();
+await browser();
 
 test('with no seed in the URL, one is drawn and written into it', async (t) => {
   await withApp(t, '?lesson=frozenlake', async ({ page }) => {
@@ -38,7 +43,7 @@ test('a typed map the core rejects gives a notice and the 4x4 map', async (t) =>
     await waitForApp(page);
     await page.waitForSelector('.notice');
     assert.match(await page.locator('.notices').innerText(), /map="SFF,FG".*using map=4x4/);
-    assert.match(await page.locator('.frozen-lake .error').innerText(), /rectangular/);
+    assert.match(await page.locator('#map-link-error').innerText(), /rectangular/);
   });
 });
 
@@ -97,4 +102,15 @@ test('the shell follows the dark theme and the projector width', async (t) => {
     assert.equal(bg, 'rgb(13, 17, 23)');
     assert.deepEqual(await seriousAxeViolations(page), []);
   }, { colorScheme: 'dark', viewport: { width: 1920, height: 1080 } });
+});
+
+test('a bare visit resumes the settings of the last one (localStorage)', async (t) => {
+  await withApp(t, '?lesson=qlearning&seed=77&alpha=0.3', async ({ page, base }) => {
+    await waitForApp(page);
+    await page.goto(base);
+    await waitForApp(page);
+    await page.waitForSelector('.q-learning');
+    const q = new URL(page.url()).searchParams;
+    assert.deepEqual([q.get('lesson'), q.get('seed'), q.get('alpha')], ['qlearning', '77', '0.3']);
+  });
 });

@@ -59,6 +59,7 @@ pub fn draw_returns(
     chart
         .configure_mesh()
         .x_desc("episode")
+        .x_label_formatter(&|x| format!("{x:.0}"))
         .y_desc("discounted return")
         .label_style(FONT.with_color(fg))
         .axis_style(fg)
@@ -133,6 +134,7 @@ pub fn draw_goal_counts(
         .x_label_formatter(&|x| format!("{}", *x as usize + 1))
         .x_desc("tenth of the run")
         .y_desc("goals")
+        .y_label_formatter(&|y| format!("{y:.0}"))
         .label_style(FONT.with_color(fg))
         .axis_style(fg)
         .light_line_style(fg.mix(0.08))
@@ -170,6 +172,7 @@ pub fn draw_band(
     chart
         .configure_mesh()
         .x_desc("episode")
+        .x_label_formatter(&|x| format!("{x:.0}"))
         .y_desc("moving average of return")
         .label_style(FONT.with_color(fg))
         .axis_style(fg)

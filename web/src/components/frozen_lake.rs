@@ -206,7 +206,7 @@ pub fn frozen_lake_lesson(props: &LessonProps) -> Html {
                     </pre>
                 }
                 if let Some(reason) = map_error.filter(|_| matches!(s.map, MapChoice::Rows(_))) {
-                    <p class="error">{ format!("The map in the link cannot be used ({reason}), so this is the 4 x 4 map.") }</p>
+                    <p class="error" id="map-link-error">{ format!("The map in the link cannot be used ({reason}), so this is the 4 x 4 map.") }</p>
                 }
             </div>
             <RunFields settings={s.clone()} on_change={props.on_change.clone()} />

@@ -150,8 +150,8 @@ pub fn mdp_lesson(props: &LessonProps) -> Html {
                 <MdpDiagram mdp={mdp.clone()} state={state} last={last} solution={overlay} />
                 <p class="status" role="status" aria-live="polite" id="mdp-status">{ status }</p>
                 <div class="button-row" role="group" aria-label="Act">
-                    <button type="button" onclick={take(0)} aria-label={format!("Take action a0 in s{state}")}>{ "Take a0" }</button>
-                    <button type="button" onclick={take(1)} aria-label={format!("Take action a1 in s{state}")}>{ "Take a1" }</button>
+                    <button type="button" onclick={take(0)} aria-label={format!("Take a0 in s{state}")}>{ "Take a0" }</button>
+                    <button type="button" onclick={take(1)} aria-label={format!("Take a1 in s{state}")}>{ "Take a1" }</button>
                 </div>
                 <div class="button-row" role="group" aria-label="Random policy">
                     <button type="button" onclick={on_play} aria-pressed={(*playing).to_string()}>

@@ -63,8 +63,7 @@ pub fn mdp_diagram(props: &MdpDiagramProps) -> Html {
     let mut edges = Vec::new();
     let mut actions = Vec::new();
     for s in 0..3 {
-        for a in 0..2 {
-            let node = ACTIONS[s][a];
+        for (a, &node) in ACTIONS[s].iter().enumerate() {
             let chosen = props.last.is_some_and(|(ls, la, _)| ls == s && la == a);
             let greedy = props
                 .solution

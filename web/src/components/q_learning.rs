@@ -373,14 +373,14 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
                 <progress id="q-progress" max="1" value={progress.to_string()}
                     data-episodes={episodes_done.to_string()}>{ format!("{:.0}%", progress * 100.0) }</progress>
                 <p class="status" id="q-summary" role="status">{ summary.clone() }</p>
-                if let Some(o) = origin { <p class="note">{ format!("Showing a Q-table {o}. Train starts a fresh run from the seed.") }</p> }
+                if let Some(o) = origin { <p class="note" id="q-origin">{ format!("Showing a Q-table {o}. Train starts a fresh run from the seed.") }</p> }
                 if let Some(e) = error { <p class="error" role="alert">{ format!("These settings cannot be trained: {e}.") }</p> }
                 <SpeedField settings={s.clone()} on_change={props.on_change.clone()} />
                 <div class="charts">
                     <ChartCanvas id="returns-chart" version={chart_version} draw={draw_returns_fn}
                         label={format!("Chart of the return per episode with its 50-episode moving average and the optimum line. {}", summary)} />
                     <ChartCanvas id="goals-chart" version={chart_version} draw={draw_counts_fn}
-                        width={420} label={format!("Bar chart of goals reached per {bucket} episodes: {}", shown_counts.iter().map(ToString::to_string).collect::<Vec<_>>().join(", "))} />
+                        label={format!("Bar chart of goals reached per {bucket} episodes: {}", shown_counts.iter().map(ToString::to_string).collect::<Vec<_>>().join(", "))} />
                 </div>
                 <QFiles q={current_q} returns={returns_rc.clone()} map_text={map_text.clone()}
                     slippery={s.slippery} seed={s.seed} on_import={on_import} />

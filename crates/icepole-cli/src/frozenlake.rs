@@ -17,7 +17,8 @@ use crate::output::{CliError, json_line, numpy_whole_floats, stdout};
 /// The FrozenLake subcommands.
 #[derive(Subcommand, Debug)]
 pub enum FrozenlakeCommand {
-    /// Print Gymnasium's transition table P as JSON: {"desc":[rows],"P":{"s":{"a":[[p,s',r,terminated],..]}}}.
+    /// Print Gymnasium's transition table P as one JSON object: desc (the rows) and
+    /// for each state and action the list of (probability, next state, reward, terminated).
     Table(Lake),
     /// Play one episode and print each frame as Gymnasium's ANSI render.
     Render(RenderArgs),
@@ -85,7 +86,7 @@ pub struct QlearnArgs {
     /// Learning rate, in (0, 1].
     #[arg(long, default_value_t = 0.1)]
     alpha: f64,
-    /// Discount, in [0, 1].
+    /// Discount, from 0 to 1.
     #[arg(long, default_value_t = 0.95)]
     gamma: f64,
     /// Seed of the first run; run k uses seed + k.
@@ -94,7 +95,7 @@ pub struct QlearnArgs {
     /// Independent runs.
     #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
     runs: u64,
-    /// One JSON object per run: {"seed","goal_counts","returns"}.
+    /// Write one JSON object per run: seed, goal_counts and returns.
     #[arg(long)]
     json: bool,
 }
@@ -111,7 +112,7 @@ pub struct OptimumArgs {
     /// Discount in (0, 1], no time limit.
     #[arg(long)]
     gamma: Option<f64>,
-    /// {"value":V(start),"policy":[..]}.
+    /// Write one JSON object: value (of the start state) and policy.
     #[arg(long)]
     json: bool,
 }

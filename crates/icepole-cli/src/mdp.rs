@@ -22,7 +22,7 @@ pub struct OptimumArgs {
     /// Discount in (0, 1). The MDP never ends, so 1 has no finite answer.
     #[arg(long, default_value_t = 0.95)]
     gamma: f64,
-    /// {"gamma","value":V(s0),"values":[..],"policy":[..]}.
+    /// Write one JSON object: gamma, value (of s0), values and policy.
     #[arg(long)]
     json: bool,
 }

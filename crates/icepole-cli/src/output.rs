@@ -82,4 +82,21 @@ mod tests {
         assert_eq!(numpy_whole_floats(&[1, 49, 200]), "[  1.  49. 200.]");
         assert_eq!(numpy_whole_floats(&[]), "[]");
     }
+
+    /// Against the lines NumPy itself printed (scripts/gymnasium_golden.py).
+    #[test]
+    fn formats_like_the_golden_numpy_lines() {
+        let text = include_str!("../../icepole/tests/golden/frozenlake_qlearning.json");
+        let root: serde_json::Value = serde_json::from_str(text).unwrap();
+        for case in root["cases"].as_array().unwrap() {
+            let counts: Vec<usize> = case["goal_counts"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|c| c.as_u64().unwrap() as usize)
+                .collect();
+            let line = format!("Rewards: {}", numpy_whole_floats(&counts));
+            assert_eq!(line, case["rewards_line"].as_str().unwrap());
+        }
+    }
 }

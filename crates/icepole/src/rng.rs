@@ -1,7 +1,7 @@
 //! Random numbers: NumPy's PCG64 and SeedSequence, so that a seed gives Gymnasium's draws.
 //!
 //! Gymnasium's `reset(seed=n)` and NumPy's `np.random.default_rng(n)` both build
-//! `Generator(PCG64(SeedSequence(n)))`. [`Pcg64::seed_from_u64`] builds the same generator, and
+//! `Generator(PCG64(SeedSequence(n)))`. [`Pcg64`]'s `seed_from_u64` builds the same generator, and
 //! the functions here turn its output into numbers exactly as NumPy's `Generator` does:
 //!
 //! | icepole | NumPy |

@@ -21,7 +21,7 @@ fn check(mut draws: Vec<f64>, name: &str) {
         (variance - 1.0).abs() < 4.0 * (2.0 / n).sqrt(),
         "{name}: variance {variance}"
     );
-    for threshold in [2.0, 3.654_152_885_361_008_8] {
+    for threshold in [2.0, 3.654_152_885_361_009] {
         let expected = 2.0 * (1.0 - normal_cdf(threshold));
         let count = draws.iter().filter(|x| x.abs() > threshold).count() as f64;
         let sd = (n * expected * (1.0 - expected)).sqrt();

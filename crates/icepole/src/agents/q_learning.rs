@@ -4,6 +4,7 @@ mod config;
 
 pub use config::{Exploration, NoiseSampler, QLearningConfig, QLearningError};
 
+use alloc::boxed::Box;
 use alloc::vec::Vec;
 use core::num::NonZeroU64;
 
@@ -16,14 +17,14 @@ use crate::rng::{NormalSampler, Ziggurat, integers, random_f64};
 /// The state of the noise sampler a run draws from.
 #[derive(Debug, Clone)]
 enum Noise {
-    Ziggurat(Ziggurat),
+    Ziggurat(Box<Ziggurat>),
     LegacyPolar(NormalSampler),
 }
 
 impl Noise {
     fn new(sampler: NoiseSampler) -> Self {
         match sampler {
-            NoiseSampler::Ziggurat => Self::Ziggurat(Ziggurat::new()),
+            NoiseSampler::Ziggurat => Self::Ziggurat(Box::default()),
             NoiseSampler::LegacyPolar => Self::LegacyPolar(NormalSampler::new()),
         }
     }
@@ -119,6 +120,8 @@ pub struct QLearning<E: TabularEnvironment> {
     env_steps: u64,
     last_update: Option<QUpdate>,
     scores: Vec<f64>,
+    /// `1 / (i / 10 + 1)` for the episode in progress, computed once per episode.
+    noise_scale: f64,
 }
 
 impl<E: TabularEnvironment> QLearning<E> {
@@ -142,6 +145,7 @@ impl<E: TabularEnvironment> QLearning<E> {
             env_steps: 0,
             last_update: None,
             scores: alloc::vec![0.0; n_actions],
+            noise_scale: 1.0,
         })
     }
 
@@ -156,6 +160,7 @@ impl<E: TabularEnvironment> QLearning<E> {
             None => {
                 self.t = 0;
                 self.discounted_return = 0.0;
+                self.noise_scale = 1.0 / (self.episode as f64 / 10.0 + 1.0);
                 self.env.reset(rng)
             }
         };
@@ -223,8 +228,8 @@ impl<E: TabularEnvironment> QLearning<E> {
         let row = self.q.row(state);
         match self.config.exploration {
             Exploration::LessonNoise => {
-                let scale = 1.0 / (self.episode as f64 / 10.0 + 1.0);
-                self.noise.perturb(row, scale, &mut self.scores, rng);
+                self.noise
+                    .perturb(row, self.noise_scale, &mut self.scores, rng);
                 argmax(&self.scores)
             }
             Exploration::EpsilonGreedy { epsilon } => {

@@ -11,7 +11,7 @@ const MULTIPLIER: u128 = 0x2360_ed05_1fc6_5da4_4385_df64_9fcc_f645;
 
 /// NumPy's `PCG64` bit generator, bit for bit.
 ///
-/// [`Pcg64::seed_from_u64`] matches `np.random.default_rng(seed)` and Gymnasium's
+/// [`Pcg64`]'s `seed_from_u64` matches `np.random.default_rng(seed)` and Gymnasium's
 /// `reset(seed=seed)`. `next_u32` matches NumPy's too: it hands out the low half of a 64-bit
 /// draw and keeps the high half for the next call, as NumPy's `pcg64_next32` does.
 ///

@@ -1,7 +1,5 @@
 //! Fast standard normal draws: Marsaglia and Tsang's ziggurat with 256 layers.
 
-use alloc::vec::Vec;
-
 use rand_core::Rng;
 
 use super::random_f64;
@@ -9,7 +7,7 @@ use super::random_f64;
 /// Layers of the ziggurat.
 const LAYERS: usize = 256;
 /// Where the base layer's tail begins, for 256 layers (Marsaglia and Tsang, 2000).
-const TAIL_START: f64 = 3.654_152_885_361_008_8;
+const TAIL_START: f64 = 3.654_152_885_361_009;
 /// The area of every layer, base layer and tail included.
 const LAYER_AREA: f64 = 0.004_928_673_233_99;
 /// `2^-52`, turning 52 random bits into `[0, 1)`.
@@ -47,9 +45,9 @@ fn density(x: f64) -> f64 {
 pub struct Ziggurat {
     /// `x[i]`: the right edge of layer `i`; `x[0] = v / f(r)` (the base layer's rectangle
     /// stretched to hold the tail's area), `x[1] = r`, decreasing to `x[256] = 0`.
-    x: Vec<f64>,
+    x: [f64; LAYERS + 1],
     /// `density(x[i])`: the heights where the layers meet.
-    f: Vec<f64>,
+    f: [f64; LAYERS + 1],
 }
 
 impl Default for Ziggurat {
@@ -61,7 +59,7 @@ impl Default for Ziggurat {
 impl Ziggurat {
     /// Builds the tables (256 square roots, logarithms and exponentials).
     pub fn new() -> Self {
-        let mut x = alloc::vec![0.0; LAYERS + 1];
+        let mut x = [0.0; LAYERS + 1];
         x[0] = LAYER_AREA / density(TAIL_START);
         x[1] = TAIL_START;
         for i in 1..LAYERS - 1 {
@@ -69,7 +67,7 @@ impl Ziggurat {
             x[i + 1] = libm::sqrt(-2.0 * libm::log(LAYER_AREA / x[i] + density(x[i])));
         }
         x[LAYERS] = 0.0;
-        let f = x.iter().map(|&xi| density(xi)).collect();
+        let f = x.map(density);
         Self { x, f }
     }
 

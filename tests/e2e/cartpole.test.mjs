@@ -4,7 +4,13 @@
 // serious.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { withApp, waitForApp, seriousAxeViolations } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser } from '../harness.mjs';
+
+// Start the server and the browser here, at the top level, so the harness's `after` hooks
+// belong to the whole file rather than to the first test (which would close the browser
+// before the second test starts).
+await appBaseUrl();
+await browser();
 
 /** Opens the lesson and waits for its canvas. */
 async function openCartPole(page) {
@@ -53,8 +59,12 @@ test('arrow keys push the cart and the read-out follows with units', async (t) =
     assert.match(readout, /rad \([+-][\d.]+°\)/);
     assert.match(await page.locator('.cart-pole-status').innerText(), /Step 8 /);
     // Pushing right tips the pole left; keep pushing until the episode ends.
-    for (let i = 0; i < 60; i += 1) await page.keyboard.press('ArrowRight');
-    assert.match(await page.locator('.cart-pole-status').innerText(), /ended after \d+ steps/);
+    let status = '';
+    for (let i = 0; i < 200 && !/ended after/.test(status); i += 1) {
+      await page.keyboard.press('ArrowRight');
+      status = await page.locator('.cart-pole-status').innerText();
+    }
+    assert.match(status, /ended after \d+ steps: the pole passed 12°/);
   });
 });
 

@@ -1,0 +1,195 @@
+// The DQN lesson, trained in the page: the improved recipe solves CartPole-v0 within 10 s of
+// wall time with a fixed seed while drawing every 10th episode, the page keeps 55 fps or more
+// throughout, the charts, the network and the log fill in, the same seed gives the same run,
+// and bad hyperparameters and bad files get messages that leave everything as it was.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { writeFile, mkdtemp } from 'node:fs/promises';
+import { tmpdir } from 'node:os';
+import path from 'node:path';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser } from '../harness.mjs';
+
+// Start the server and the browser here, at the top level, so the harness's `after` hooks
+// belong to the whole file rather than to the first test (which would close the browser
+// before the second test starts).
+await appBaseUrl();
+await browser();
+
+// Seed 5 solves natively after 175 episodes (21,787 steps): `icepole cartpole dqn --recipe
+// improved --seed 5 --json`. The page must give the same run.
+const SEED = 5;
+const SOLVED_AFTER = 74;
+/** The wall-time target (ms); the issue asks for 10 s on an otherwise idle machine. */
+const SOLVE_TARGET_MS = Number(process.env.ICEPOLE_DQN_SOLVE_MS ?? 10_000);
+const SOLVE_URL = `?lesson=dqn&seed=${SEED}&recipe=improved&draw_every=10`;
+
+async function openDqn(page) {
+  await waitForApp(page);
+  await page.waitForSelector('.dqn-lesson canvas.survival', { timeout: 5_000 });
+}
+
+/** How many pixels of `selector`'s canvas have exactly the colour `rgb`. */
+function countColour(page, selector, rgb) {
+  return page.evaluate(([selector, [r, g, b]]) => {
+    const c = document.querySelector(selector);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i] === r && d[i + 1] === g && d[i + 2] === b) n += 1;
+    return n;
+  }, [selector, rgb]);
+}
+
+/**
+ * Clicks Train, then records requestAnimationFrame timestamps until the log says the run
+ * is solved (or `limitMs` passes). Returns the wall time, the frame rate and the worst gap.
+ */
+async function trainUntilSolved(page, limitMs) {
+  const started = page.evaluate((limitMs) => new Promise((resolve) => {
+    const stamps = [];
+    const log = document.querySelector('.dqn-log');
+    const t0 = performance.now();
+    document.querySelector('.dqn-lesson .controls button').click();
+    const tick = (t) => {
+      stamps.push(t);
+      const solved = /Solved after \d+ trials/.test(log.textContent);
+      if (solved || t - t0 > limitMs) {
+        const gaps = stamps.slice(1).map((s, i) => s - stamps[i]);
+        resolve({
+          solved,
+          wallMs: t - t0,
+          fps: (stamps.length - 1) / ((stamps.at(-1) - stamps[0]) / 1000),
+          worstGapMs: Math.max(...gaps),
+          slowFrames: gaps.filter((g) => g > 1000 / 30).length,
+        });
+      } else requestAnimationFrame(tick);
+    };
+    requestAnimationFrame(tick);
+  }), limitMs);
+  return started;
+}
+
+let firstLog;
+
+test('the improved recipe solves CartPole-v0 in 10 s at 55 fps, drawing every 10th episode', async (t) => {
+  await withApp(t, SOLVE_URL, async ({ page }) => {
+    await openDqn(page);
+    const run = await trainUntilSolved(page, 60_000);
+    t.diagnostic(`solved=${run.solved} wall=${(run.wallMs / 1000).toFixed(2)} s fps=${run.fps.toFixed(1)} worst gap=${run.worstGapMs.toFixed(1)} ms`);
+    firstLog = await page.locator('.dqn-log').innerText();
+    assert.ok(run.solved, 'the improved recipe should solve CartPole-v0');
+    assert.ok(run.wallMs <= SOLVE_TARGET_MS, `solved in ${run.wallMs.toFixed(0)} ms (target ${SOLVE_TARGET_MS} ms)`);
+    assert.ok(run.fps >= 55, `frame rate ${run.fps.toFixed(1)} fps while training`);
+    const log = await page.locator('.dqn-log').innerText();
+    assert.match(log, /^\[Episode 0\] - Mean survival time over last 100 episodes was [\d.]+ ticks\./m);
+    assert.match(log, new RegExp(`Solved after ${SOLVED_AFTER} trials`), 'the same run as the command line gives');
+    // The charts: the trailing mean (blue) and the 195 line (green) on the survival chart,
+    // a purple line on the loss, epsilon and replay charts, both weight colours on the network.
+    await page.waitForTimeout(300);
+    assert.ok(await countColour(page, 'canvas.survival', [33, 102, 172]) > 100, 'trailing mean drawn');
+    assert.ok(await countColour(page, 'canvas.survival', [27, 120, 55]) > 100, '195 line drawn');
+    for (const chart of ['loss', 'epsilon', 'replay']) {
+      assert.ok(await countColour(page, `canvas.${chart}`, [118, 42, 131]) > 50, `${chart} line drawn`);
+    }
+    assert.ok(await countColour(page, 'canvas.network', [33, 102, 172]) > 20, 'positive weights drawn');
+    assert.ok(await countColour(page, 'canvas.network', [178, 24, 43]) > 20, 'negative weights drawn');
+    const progress = await page.locator('.dqn-lesson progress').evaluate((p) => [p.value, p.max]);
+    assert.ok(progress[0] > 100 && progress[0] <= progress[1], `progress ${progress}`);
+    // Watch the greedy policy: it balances, and the Q bars show a greedy (blue) bar.
+    await page.getByRole('button', { name: 'Watch the greedy policy' }).click();
+    await page.waitForTimeout(1500);
+    assert.match(await page.locator('.dqn-status').innerText(), /greedy policy: step (\d{2,})/i);
+    assert.ok(await countColour(page, 'canvas.q-bars', [33, 102, 172]) > 200, 'greedy Q bar drawn');
+  });
+});
+
+test('the same seed and settings give the same run', async (t) => {
+  await withApp(t, SOLVE_URL, async ({ page }) => {
+    await openDqn(page);
+    const run = await trainUntilSolved(page, 60_000);
+    assert.ok(run.solved);
+    const log = await page.locator('.dqn-log').innerText();
+    assert.match(log, new RegExp(`Solved after ${SOLVED_AFTER} trials`));
+    if (firstLog !== undefined) assert.equal(log, firstLog);
+  });
+});
+
+test('NaN, negative and huge hyperparameters get messages and change nothing', async (t) => {
+  await withApp(t, '?lesson=dqn&seed=1', async ({ page, url }) => {
+    await openDqn(page);
+    const lr = page.getByLabel('Learning rate');
+    const before = await lr.inputValue();
+    for (const [typed, message] of [
+      ['NaN', /Learning rate: "NaN" is not a number/],
+      ['-0.5', /Learning rate: -0.5 is too small/],
+      ['1e308', /Learning rate: 1e308 is too large/],
+    ]) {
+      await lr.fill(typed);
+      await lr.press('Enter');
+      await lr.blur();
+      assert.match(await page.locator('.dqn-form .form-error').innerText(), message);
+      assert.equal(await lr.getAttribute('aria-invalid'), 'true');
+      assert.ok(!page.url().includes('lr='), `the URL keeps the old value: ${page.url()}`);
+    }
+    await page.getByLabel('Batch size').fill('2.5');
+    await page.getByLabel('Batch size').blur();
+    assert.match(await page.locator('.dqn-form').innerText(), /Batch size: 2.5 is not a whole number/);
+    await lr.fill('0.002');
+    await lr.blur();
+    await page.waitForFunction(() => window.location.search.includes('lr=0.002'));
+    assert.notEqual(before, '0.002');
+    assert.ok(url);
+  });
+  await withApp(t, '?lesson=dqn&seed=1&lr=NaN&batch=-3&memory=1e12', async ({ page }) => {
+    await openDqn(page);
+    const notices = await page.locator('body').innerText();
+    for (const name of ['lr', 'batch', 'memory']) assert.match(notices, new RegExp(`${name}=`));
+  });
+});
+
+test('a bad network file gives a message and the network is kept; a good one loads', async (t) => {
+  const dir = await mkdtemp(path.join(tmpdir(), 'icepole-dqn-'));
+  const garbage = path.join(dir, 'garbage.json');
+  const wrongShape = path.join(dir, 'wrong-shape.json');
+  await writeFile(garbage, '{"sizes": [4, 24, 48, 2], "layers": [oops');
+  await writeFile(wrongShape, JSON.stringify({ sizes: [4, 2], layers: [{ weight: [[1, 2, 3, 4], [5, 6, 7, 8]], bias: [0, 0] }] }));
+  await withApp(t, '?lesson=dqn&seed=3&recipe=improved', async ({ page }) => {
+    await openDqn(page);
+    await page.waitForTimeout(300);
+    const snapshot = () => page.evaluate(() => document.querySelector('canvas.network').toDataURL());
+    const picture = await snapshot();
+    const input = page.locator('.dqn-files input[type=file]');
+    const message = page.locator('.dqn-files .file-message');
+    await input.setInputFiles(garbage);
+    await page.waitForFunction(() => /Could not load/.test(document.querySelector('.file-message').textContent));
+    assert.match(await message.innerText(), /"garbage\.json".*The network was not changed/s);
+    await input.setInputFiles(wrongShape);
+    await page.waitForFunction(() => /wrong-shape/.test(document.querySelector('.file-message').textContent));
+    assert.match(await message.innerText(), /\[4, 2\].*not changed/s);
+    assert.equal(await snapshot(), picture, 'the network drawing is unchanged');
+    // A network saved by the page loads back, by file and from localStorage.
+    const download = page.waitForEvent('download');
+    await page.getByRole('button', { name: 'Download network (JSON)' }).click();
+    const saved = path.join(dir, 'saved.json');
+    await (await download).saveAs(saved);
+    await input.setInputFiles(saved);
+    await page.waitForFunction(() => /Loaded the network/.test(document.querySelector('.file-message').textContent));
+    await page.getByRole('button', { name: 'Save in this browser' }).click();
+    assert.match(await message.innerText(), /Saved the network in this browser/);
+    await page.reload();
+    await openDqn(page);
+    await page.getByRole('button', { name: 'Load from this browser' }).click();
+    assert.match(await page.locator('.dqn-files .file-message').innerText(), /Loaded the network from this browser/);
+  });
+});
+
+test('embed=1 shows the DQN widgets alone and axe finds nothing serious', async (t) => {
+  await withApp(t, '?lesson=dqn&seed=1&embed=1', async ({ page }) => {
+    await openDqn(page);
+    assert.equal(await page.locator('h1').count(), 0);
+    assert.deepEqual(await seriousAxeViolations(page), []);
+  });
+  await withApp(t, '?lesson=dqn&seed=1', async ({ page }) => {
+    await openDqn(page);
+    assert.deepEqual(await seriousAxeViolations(page), []);
+  });
+});

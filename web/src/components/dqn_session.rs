@@ -1,0 +1,452 @@
+//! One DQN run as the page sees it, without Yew: the core's [`DqnTrainer`] built from a
+//! recipe and the learner's overrides, stepped a few environment steps at a time, plus what
+//! the page keeps beside it: per-episode epsilon, loss and replay fill for the charts, the
+//! states of every Nth episode for the replay on the canvas, and the lesson's log lines.
+
+use icepole::agents::dqn::{DqnConfig, DqnTrainer, EpsilonSchedule, TargetNetwork};
+use icepole::env::cart_pole::Push;
+use icepole::nn::{Activations, Matrix, Mlp};
+use icepole::rng::Pcg64;
+use rand_core::SeedableRng;
+
+use crate::components::dqn_params::{Overrides, Recipe};
+
+/// The recipe's own configuration.
+fn recipe_config(recipe: Recipe) -> DqnConfig {
+    match recipe {
+        Recipe::Lesson => DqnConfig::lesson(),
+        Recipe::Improved => DqnConfig::improved(),
+    }
+}
+
+/// Whether setting `key` means anything for `recipe` (the form hides the others).
+pub fn applies(recipe: Recipe, key: &str) -> bool {
+    let c = recipe_config(recipe);
+    match key {
+        "eps_decay" => matches!(c.epsilon, EpsilonSchedule::LessonLogDecay { .. }),
+        "eps_steps" => matches!(c.epsilon, EpsilonSchedule::LinearPerStep { .. }),
+        "tau" => matches!(c.target_network, TargetNetwork::Soft { .. }),
+        _ => true,
+    }
+}
+
+/// The recipe's value of setting `key` (NaN for a setting the recipe does not have).
+pub fn default_value(recipe: Recipe, key: &str) -> f64 {
+    let c = recipe_config(recipe);
+    match (key, c.epsilon, c.target_network) {
+        ("lr", ..) => c.learning_rate,
+        ("dqn_gamma", ..) => c.gamma,
+        ("batch", ..) => c.batch_size as f64,
+        ("memory", ..) => c.replay_capacity as f64,
+        ("dqn_episodes", ..) => c.episodes as f64,
+        ("eps_min", EpsilonSchedule::LessonLogDecay { min, .. }, _) => min,
+        ("eps_min", EpsilonSchedule::LinearPerStep { end, .. }, _) => end,
+        ("eps_decay", EpsilonSchedule::LessonLogDecay { decay, .. }, _) => decay,
+        ("eps_steps", EpsilonSchedule::LinearPerStep { steps, .. }, _) => steps as f64,
+        ("tau", _, TargetNetwork::Soft { tau }) => tau,
+        _ => f64::NAN,
+    }
+}
+
+/// The recipe with the learner's overrides applied (the core validates the result).
+pub fn config_for(recipe: Recipe, overrides: &Overrides) -> DqnConfig {
+    let mut c = recipe_config(recipe);
+    let get = |key| overrides.get(key).filter(|_| applies(recipe, key));
+    if let Some(v) = get("lr") {
+        c.learning_rate = v
+    }
+    if let Some(v) = get("dqn_gamma") {
+        c.gamma = v
+    }
+    if let Some(v) = get("batch") {
+        c.batch_size = v as usize
+    }
+    if let Some(v) = get("memory") {
+        c.replay_capacity = v as usize
+    }
+    if let Some(v) = get("dqn_episodes") {
+        c.episodes = v as usize
+    }
+    match &mut c.epsilon {
+        EpsilonSchedule::LessonLogDecay { min, decay } => {
+            if let Some(v) = get("eps_min") {
+                *min = v
+            }
+            if let Some(v) = get("eps_decay") {
+                *decay = v
+            }
+        }
+        EpsilonSchedule::LinearPerStep { end, steps, .. } => {
+            if let Some(v) = get("eps_min") {
+                *end = v
+            }
+            if let Some(v) = get("eps_steps") {
+                *steps = v as usize
+            }
+        }
+    }
+    if let (TargetNetwork::Soft { tau }, Some(v)) = (&mut c.target_network, get("tau")) {
+        *tau = v;
+    }
+    c
+}
+
+/// The lesson's way of printing a mean: Python's float repr, so 33.0 keeps its ".0".
+fn python_float(x: f64) -> String {
+    let text = format!("{x}");
+    if x.is_finite() && !text.contains(['.', 'e']) {
+        format!("{text}.0")
+    } else {
+        text
+    }
+}
+
+/// A DQN run with everything the page draws.
+pub struct DqnSession {
+    trainer: DqnTrainer<Pcg64>,
+    draw_every: u32,
+    epsilons: Vec<f64>,
+    losses: Vec<f64>,
+    fills: Vec<f64>,
+    episode_epsilon: f64,
+    recording: Option<(usize, Vec<[f64; 4]>)>,
+    drawn: Option<(usize, Vec<[f64; 4]>)>,
+    /// A network loaded from a file or storage, which then replaces the trainer's for
+    /// acting and drawing (the core's trainer cannot take new weights).
+    loaded: Option<Mlp>,
+    error: Option<String>,
+    input: Matrix,
+    buffers: Activations,
+}
+
+impl DqnSession {
+    /// A run of `recipe` with `overrides`, every random draw from `seed`; every
+    /// `draw_every`th episode is kept for the canvas. An invalid setting is an error that
+    /// names it.
+    pub fn new(
+        recipe: Recipe,
+        overrides: &Overrides,
+        seed: u64,
+        draw_every: u32,
+    ) -> Result<Self, String> {
+        let trainer = DqnTrainer::new(config_for(recipe, overrides), Pcg64::seed_from_u64(seed))
+            .map_err(|e| format!("Cannot train with these settings: {e}."))?;
+        let episode_epsilon = trainer.epsilon();
+        let first = trainer.env().inner().state();
+        Ok(DqnSession {
+            trainer,
+            draw_every: draw_every.max(1),
+            epsilons: Vec::new(),
+            losses: Vec::new(),
+            fills: Vec::new(),
+            episode_epsilon,
+            recording: Some((0, vec![first])),
+            drawn: None,
+            loaded: None,
+            error: None,
+            input: Matrix::zeros(1, 4),
+            buffers: Activations::default(),
+        })
+    }
+
+    /// Draws every `n`th episode from the next one on.
+    pub fn set_draw_every(&mut self, n: u32) {
+        self.draw_every = n.max(1);
+    }
+
+    /// Takes up to `steps` environment steps; `false` once the run is over.
+    pub fn advance(&mut self, steps: u32) -> bool {
+        for _ in 0..steps {
+            if self.finished() {
+                return false;
+            }
+            let before = self.trainer.episode_lengths().len();
+            if let Err(e) = self.trainer.step() {
+                self.error = Some(format!("Training stopped: {e}."));
+                return false;
+            }
+            let state = self.trainer.env().inner().state();
+            let ended = self.trainer.episode_lengths().len() > before;
+            if let Some((_, states)) = &mut self.recording {
+                if !ended {
+                    states.push(state);
+                }
+            }
+            if ended {
+                self.end_episode(state);
+            }
+        }
+        !self.finished()
+    }
+
+    /// Book-keeping after an episode ended; `first_state` starts the next one.
+    fn end_episode(&mut self, first_state: [f64; 4]) {
+        self.epsilons.push(self.episode_epsilon);
+        self.losses
+            .push(self.trainer.latest_loss().unwrap_or(f64::NAN));
+        self.fills.push(self.trainer.replay_fill().0 as f64);
+        self.episode_epsilon = self.trainer.epsilon();
+        if let Some(done) = self.recording.take() {
+            self.drawn = Some(done);
+        }
+        let next = self.trainer.episode_lengths().len();
+        if next % self.draw_every as usize == 0 && !self.trainer.is_finished() {
+            self.recording = Some((next, vec![first_state]));
+        }
+    }
+
+    /// Whether the run is over: solved, out of episodes, stopped by an error, or replaced by
+    /// a loaded network.
+    pub fn finished(&self) -> bool {
+        self.trainer.is_finished() || self.error.is_some() || self.loaded.is_some()
+    }
+
+    /// Episodes finished.
+    pub fn episodes_done(&self) -> usize {
+        self.trainer.episode_lengths().len()
+    }
+
+    /// Episodes the run may take at most.
+    pub fn max_episodes(&self) -> usize {
+        self.trainer.config().episodes
+    }
+
+    /// Each finished episode's length.
+    pub fn lengths(&self) -> &[u32] {
+        self.trainer.episode_lengths()
+    }
+
+    /// The latest update's loss at each episode's end (NaN before the first update).
+    pub fn losses(&self) -> &[f64] {
+        &self.losses
+    }
+
+    /// Epsilon at the start of each episode.
+    pub fn epsilons(&self) -> &[f64] {
+        &self.epsilons
+    }
+
+    /// The replay memory's length at each episode's end.
+    pub fn replay_fills(&self) -> &[f64] {
+        &self.fills
+    }
+
+    /// The replay memory's capacity.
+    pub fn replay_capacity(&self) -> usize {
+        self.trainer.replay_fill().1
+    }
+
+    /// The newest finished drawn episode: its index and its states.
+    pub fn last_drawn_episode(&self) -> Option<(usize, &[[f64; 4]])> {
+        self.drawn.as_ref().map(|(e, s)| (*e, s.as_slice()))
+    }
+
+    /// The network that acts: a loaded one if any, else the one being trained.
+    pub fn network(&self) -> &Mlp {
+        self.loaded
+            .as_ref()
+            .unwrap_or_else(|| self.trainer.network())
+    }
+
+    /// Every layer's activations (inputs first, ReLU applied to the hidden ones) for `state`,
+    /// from the core's own forward pass over the network's first 1, 2, ... layers.
+    pub fn activations(&mut self, state: [f64; 4]) -> Vec<Vec<f64>> {
+        let mut columns = vec![state.to_vec()];
+        let layers = self.network().layers().to_vec();
+        for (i, x) in self.input.as_mut_slice().iter_mut().zip(state) {
+            *i = f64::from(x as f32);
+        }
+        for k in 1..=layers.len() {
+            let Ok(prefix) = Mlp::from_layers(layers[..k].to_vec()) else {
+                break;
+            };
+            let Ok(out) = prefix.predict(&self.input, &mut self.buffers) else {
+                break;
+            };
+            let relu = k < layers.len();
+            columns.push(
+                out.as_slice()
+                    .iter()
+                    .map(|&v| if relu { v.max(0.0) } else { v })
+                    .collect(),
+            );
+        }
+        columns
+    }
+
+    /// Q(s, .) of the acting network for the physical state `state` (cast to `f32` first,
+    /// as the agent sees it).
+    pub fn q_values(&mut self, state: [f64; 4]) -> Vec<f64> {
+        let observation = state.map(|v| v as f32);
+        if self.loaded.is_none() {
+            return self.trainer.q_values(observation).to_vec();
+        }
+        for (x, o) in self.input.as_mut_slice().iter_mut().zip(observation) {
+            *x = f64::from(o);
+        }
+        let net = self
+            .loaded
+            .as_ref()
+            .unwrap_or_else(|| self.trainer.network());
+        net.predict(&self.input, &mut self.buffers)
+            .map_or(vec![f64::NAN; 2], |q| q.as_slice().to_vec())
+    }
+
+    /// The greedy push for `observation` (ties go left, as `argmax` picks the first).
+    pub fn greedy_action(&mut self, observation: [f32; 4]) -> Push {
+        let q = self.q_values(observation.map(f64::from));
+        if q.len() == 2 && q[1] > q[0] {
+            Push::Right
+        } else {
+            Push::Left
+        }
+    }
+
+    /// The lesson's printed lines: the trailing mean every 100 episodes, then the verdict.
+    pub fn log(&self) -> Vec<String> {
+        let mut lines: Vec<String> = self
+            .trainer
+            .progress()
+            .iter()
+            .map(|p| {
+                format!(
+                    "[Episode {}] - Mean survival time over last 100 episodes was {} ticks.",
+                    p.episode,
+                    python_float(p.mean)
+                )
+            })
+            .collect();
+        if let Some(after) = self.trainer.solved_after() {
+            let window = self.trainer.config().solve_window;
+            lines.push(format!(
+                "Ran {} episodes. Solved after {after} trials ✔",
+                after + window
+            ));
+        } else if self.trainer.is_finished() {
+            lines.push(format!(
+                "Did not solve after {} episodes 😞",
+                self.episodes_done().saturating_sub(1)
+            ));
+        }
+        lines.extend(self.error.clone());
+        lines
+    }
+
+    /// One line on the run: episode, epsilon, replay fill, loss, environment steps.
+    pub fn status_line(&self) -> String {
+        if let Some(e) = &self.error {
+            return e.clone();
+        }
+        if self.loaded.is_some() {
+            return "A loaded network acts; press Reset to train a new one.".into();
+        }
+        let (fill, capacity) = self.trainer.replay_fill();
+        let loss = self
+            .trainer
+            .latest_loss()
+            .map_or("none yet".to_string(), |l| format!("{l:.4}"));
+        format!(
+            "Episode {}, epsilon {:.3}, replay {fill} of {capacity}, loss {loss}, {} steps, trailing mean {:.1}",
+            self.trainer.episode().0,
+            self.trainer.epsilon(),
+            self.trainer.env_steps(),
+            self.trainer.trailing_mean()
+        )
+    }
+
+    /// The acting network's weights as JSON.
+    pub fn network_json(&self) -> String {
+        self.network().to_json()
+    }
+
+    /// Replaces the acting network with the one in `text`, which must be a network of the
+    /// same shape; on any error nothing changes.
+    pub fn load_network_json(&mut self, text: &str) -> Result<(), String> {
+        let mut net = self.network().clone();
+        net.load_json(text).map_err(|e| e.to_string())?;
+        self.loaded = Some(net);
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn overrides_reach_the_config_and_the_core_rejects_what_it_cannot_run() {
+        let mut o = Overrides::default();
+        o.set("lr", 0.005);
+        o.set("eps_decay", 0.9);
+        let lesson = config_for(Recipe::Lesson, &o);
+        assert_eq!(lesson.learning_rate, 0.005);
+        assert_eq!(
+            lesson.epsilon,
+            EpsilonSchedule::LessonLogDecay {
+                min: 0.01,
+                decay: 0.9
+            }
+        );
+        // eps_decay is the lesson's; the improved recipe ignores it.
+        assert_eq!(
+            config_for(Recipe::Improved, &o).epsilon,
+            DqnConfig::improved().epsilon
+        );
+        o.set("memory", 10.0);
+        let err = DqnSession::new(Recipe::Improved, &o, 0, 10).err().unwrap();
+        assert!(err.contains("learning_starts"), "{err}");
+    }
+
+    #[test]
+    fn defaults_are_the_recipes_own() {
+        assert_eq!(default_value(Recipe::Lesson, "lr"), 0.01);
+        assert_eq!(default_value(Recipe::Lesson, "dqn_gamma"), 1.0);
+        assert_eq!(default_value(Recipe::Improved, "lr"), 1e-3);
+        assert!(default_value(Recipe::Lesson, "tau").is_nan());
+        assert!(!applies(Recipe::Lesson, "tau") && applies(Recipe::Improved, "tau"));
+    }
+
+    #[test]
+    fn a_seed_reproduces_the_run_and_every_nth_episode_is_kept() {
+        let run = |seed| {
+            let mut s = DqnSession::new(Recipe::Lesson, &Overrides::default(), seed, 5).unwrap();
+            while s.episodes_done() < 12 {
+                s.advance(7);
+            }
+            s
+        };
+        let (a, b) = (run(3), run(3));
+        assert_eq!(a.lengths(), b.lengths());
+        assert_eq!(a.network_json(), b.network_json());
+        let (e, states) = a.last_drawn_episode().unwrap();
+        assert_eq!(e % 5, 0);
+        assert_eq!(states.len(), a.lengths()[e] as usize);
+        assert_eq!(a.epsilons()[0], 1.0);
+        assert_eq!(a.losses().len(), a.episodes_done());
+    }
+
+    #[test]
+    fn a_bad_file_changes_nothing_and_a_saved_one_loads_back() {
+        let mut s = DqnSession::new(Recipe::Lesson, &Overrides::default(), 1, 10).unwrap();
+        let before = s.network_json();
+        assert!(
+            s.load_network_json("{\"sizes\":[4,2],\"layers\":[")
+                .is_err()
+        );
+        let wrong = Mlp::new(&[4, 2], &mut Pcg64::seed_from_u64(0))
+            .unwrap()
+            .to_json();
+        assert!(s.load_network_json(&wrong).unwrap_err().contains("[4, 2]"));
+        assert_eq!(s.network_json(), before);
+        assert!(!s.finished());
+        s.load_network_json(&before).unwrap();
+        assert_eq!(s.network_json(), before);
+        assert!(s.finished());
+    }
+
+    #[test]
+    fn log_lines_print_means_as_python_does() {
+        assert_eq!(python_float(33.0), "33.0");
+        assert_eq!(python_float(22.06), "22.06");
+    }
+}

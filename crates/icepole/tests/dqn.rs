@@ -201,7 +201,7 @@ fn the_trainer_advances_in_slices_and_reports_what_a_learner_watches() {
     assert_eq!(t.progress()[0].mean, f64::from(t.episode_lengths()[0]));
     // The improved recipe waits for its warm-up before the first update.
     let mut t = trainer(DqnConfig::improved(), 2);
-    t.advance(999).unwrap();
+    t.advance(499).unwrap();
     assert_eq!(t.latest_loss(), None);
     t.advance(1).unwrap();
     assert!(t.latest_loss().is_some());

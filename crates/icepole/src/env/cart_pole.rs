@@ -192,6 +192,8 @@ impl CartPole {
     }
 
     /// Whether `state` lies outside the 12° / 2.4 m limits (strict comparisons, as Gymnasium).
+    // Gymnasium's four comparisons, not a range check: a NaN state does not terminate there.
+    #[allow(clippy::manual_range_contains)]
     pub fn is_terminal(state: &[f64; 4]) -> bool {
         let [x, _, theta, _] = *state;
         x < -X_THRESHOLD
@@ -208,8 +210,8 @@ impl CartPole {
             Push::Right => FORCE_MAG,
             Push::Left => -FORCE_MAG,
         };
-        let cos_theta = libm::cos(theta);
-        let sin_theta = libm::sin(theta);
+        // One argument reduction for both; the same kernels as `libm::sin` and `libm::cos`.
+        let (sin_theta, cos_theta) = libm::sincos(theta);
         let temp = (force + POLE_MASS_LENGTH * (theta_dot * theta_dot) * sin_theta) / TOTAL_MASS;
         let theta_acc = (GRAVITY * sin_theta - cos_theta * temp)
             / (HALF_LENGTH * (4.0 / 3.0 - MASS_POLE * (cos_theta * cos_theta) / TOTAL_MASS));

@@ -141,7 +141,7 @@ impl Adam {
 /// `torch.nn.utils.clip_grad_norm_` (coefficient max_norm/(norm + 1e-6), capped at 1), and
 /// returns the norm before clipping. A NaN or infinite norm is an error.
 pub fn clip_grad_norm(tape: &mut Tape, params: &[Var], max_norm: f64) -> Result<f64, NnError> {
-    if !(max_norm > 0.0) {
+    if max_norm.is_nan() || max_norm <= 0.0 {
         let reason = "the gradient norm limit must be positive";
         return Err(NnError::InvalidHyperparameter {
             name: "max_grad_norm",

@@ -176,23 +176,27 @@ impl DqnConfig {
     }
 
     /// The same network on the same task, with the lesson's flaws fixed. Each departure and
-    /// why (measured over seeds, see the crate's benchmarks and the CLI's `--runs`):
+    /// why; the choices were settled by sweeps over seeds (solved runs of 4 seeds, 400-500
+    /// episodes each, in brackets):
     ///
-    /// - **Train every step** (after 1,000 warm-up transitions) instead of once per episode:
-    ///   the lesson makes about one update per 20-200 steps of experience, so it learns slowly
-    ///   and its long episodes teach it no more than short ones.
-    /// - **A target network**, soft-updated: with γ = 1 and targets from the network being
-    ///   trained, every update chases its own moving estimate.
-    /// - **γ = 0.99** instead of 1: with γ = 1 the value of balancing grows with the horizon
-    ///   and is unbounded in principle; 0.99 keeps Q near 100 and well conditioned.
-    /// - **Truncation bootstraps**: the 200th step is not a failure, so it gets
-    ///   r + γ max Q(s') like any other step instead of a target of 1.
-    /// - **Huber loss on Q(s, a) only**, with gradients clipped to norm 10 (SB3's defaults),
-    ///   so a few large TD errors cannot throw the network off.
-    /// - **ε linear per step** from 1 to 0.01 over 10,000 steps: the lesson's ε is 0.01
-    ///   from episode 9 on, before the network knows anything.
-    /// - **Adam lr 1e-3**: 0.01 with per-step updates oscillates.
-    /// - **Sampling with replacement**: cheaper, and indistinguishable for a large replay.
+    /// - **Train every step** (after 500 warm-up transitions) instead of once per episode: the
+    ///   lesson makes one update per 10-200 steps of experience and learns slowly.
+    /// - **Double DQN with a soft target network** (τ = 0.01): the lesson's targets come from
+    ///   the network being trained, so every update chases its own estimate; the online
+    ///   network picks the next action and the lagging copy values it, which also curbs the
+    ///   overestimation of max Q. (Soft target alone 3/4; with double DQN 4/4.)
+    /// - **γ = 0.99** instead of 1: with γ = 1 the value of balancing grows with the horizon;
+    ///   0.99 keeps Q near 100. (γ = 0.95 and 0.98 did worse: 0/4.)
+    /// - **Truncation bootstraps**: the 200th step is not a failure, so its target is
+    ///   r + γ Q(s', a*) like any other step instead of the lesson's bare 1.
+    /// - **MSE on Q(s, a) only**, no gradient clipping: Huber with clipping (SB3's defaults)
+    ///   solved 1 of 4 seeds, since its linear part moves Q towards ~100 far more slowly;
+    ///   the lesson's MSE over both outputs halves the gradient for nothing.
+    /// - **ε linear per step** from 1 to 0.01 over 5,000 steps: the lesson's ε is 0.01 from
+    ///   episode 9 on, before the network knows anything.
+    /// - **Adam lr 1e-3**: 0.01 with per-step updates oscillates; 5e-4 was slower.
+    /// - **Batch 64 drawn with replacement** (batch 32 also solved 4/4 but later, median 135
+    ///   against 118 trials).
     pub fn improved() -> Self {
         Self {
             hidden: vec![24, 48],
@@ -205,19 +209,19 @@ impl DqnConfig {
             sampling: Sampling::WithReplacement,
             train: TrainSchedule::EverySteps {
                 every: 1,
-                learning_starts: 1_000,
+                learning_starts: 500,
             },
             epsilon: EpsilonSchedule::LinearPerStep {
                 start: 1.0,
                 end: 0.01,
-                steps: 10_000,
+                steps: 5_000,
             },
-            loss: LossKind::Huber { delta: 1.0 },
+            loss: LossKind::Mse,
             loss_scope: LossScope::TakenAction,
-            target_network: TargetNetwork::Soft { tau: 0.005 },
-            double_dqn: false,
+            target_network: TargetNetwork::Soft { tau: 0.01 },
+            double_dqn: true,
             bootstrap_on_truncation: true,
-            max_grad_norm: Some(10.0),
+            max_grad_norm: None,
             solve_mean: 195.0,
             solve_window: 100,
         }
@@ -272,7 +276,7 @@ impl DqnConfig {
         }
         match self.epsilon {
             EpsilonSchedule::LessonLogDecay { min, decay } => {
-                if !unit(min) || !(decay > 0.0 && decay <= 1.0) {
+                if !(unit(min) && decay > 0.0 && decay <= 1.0) {
                     return bad("epsilon", "needs min in [0, 1] and decay in (0, 1]");
                 }
             }
@@ -282,10 +286,10 @@ impl DqnConfig {
                 }
             }
         }
-        if let LossKind::Huber { delta } = self.loss {
-            if !(delta > 0.0 && delta.is_finite()) {
-                return bad("loss.delta", "must be positive and finite");
-            }
+        if let LossKind::Huber { delta } = self.loss
+            && !(delta > 0.0 && delta.is_finite())
+        {
+            return bad("loss.delta", "must be positive and finite");
         }
         match self.target_network {
             TargetNetwork::Hard { every: 0 } => {
@@ -299,10 +303,10 @@ impl DqnConfig {
         if self.double_dqn && self.target_network == TargetNetwork::None {
             return bad("double_dqn", "needs a target network");
         }
-        if let Some(norm) = self.max_grad_norm {
-            if !(norm > 0.0 && norm.is_finite()) {
-                return bad("max_grad_norm", "must be positive and finite");
-            }
+        if let Some(norm) = self.max_grad_norm
+            && !(norm > 0.0 && norm.is_finite())
+        {
+            return bad("max_grad_norm", "must be positive and finite");
         }
         if self.solve_window == 0 || !self.solve_mean.is_finite() {
             return bad(

@@ -72,7 +72,8 @@ impl<R: Rng> DqnTrainer<R> {
         let online = Mlp::new(&config.layer_sizes(), &mut rng)?;
         let target = (config.target_network != TargetNetwork::None).then(|| online.clone());
         let adam = Adam::new(AdamConfig::with_lr(config.learning_rate))?;
-        let mut env = CartPole::with_time_limit(CartPoleConfig::default(), config.max_episode_steps);
+        let mut env =
+            CartPole::with_time_limit(CartPoleConfig::default(), config.max_episode_steps);
         let observation = env.reset(&mut rng);
         Ok(Self {
             replay: ReplayBuffer::new(config.replay_capacity),
@@ -159,17 +160,16 @@ impl<R: Rng> DqnTrainer<R> {
             every,
             learning_starts,
         } = self.config.train
+            && self.replay.len() >= learning_starts.max(1)
+            && self.env_steps.is_multiple_of(every as u64)
         {
-            if self.replay.len() >= learning_starts.max(1) && self.env_steps % every as u64 == 0 {
-                self.learn()?;
-            }
+            self.learn()?;
         }
-        if let TargetNetwork::Hard { every } = self.config.target_network {
-            if self.env_steps % every as u64 == 0 {
-                if let Some(target) = &mut self.target {
-                    target.copy_params_from(&self.online)?;
-                }
-            }
+        if let (TargetNetwork::Hard { every }, Some(target)) =
+            (self.config.target_network, &mut self.target)
+            && self.env_steps.is_multiple_of(every as u64)
+        {
+            target.copy_params_from(&self.online)?;
         }
         if episode_over {
             self.end_episode()?;
@@ -193,7 +193,7 @@ impl<R: Rng> DqnTrainer<R> {
             self.finished = true;
             return Ok(());
         }
-        if e % 100 == 0 {
+        if e.is_multiple_of(100) {
             self.progress.push(Progress { episode: e, mean });
         }
         if self.config.train == TrainSchedule::AfterEachEpisode {
@@ -230,10 +230,10 @@ impl<R: Rng> DqnTrainer<R> {
         {
             target.soft_update_from(&self.online, tau)?;
         }
-        if let EpsilonSchedule::LessonLogDecay { min, decay } = self.config.epsilon {
-            if self.lesson_epsilon > min {
-                self.lesson_epsilon *= decay;
-            }
+        if let EpsilonSchedule::LessonLogDecay { min, decay } = self.config.epsilon
+            && self.lesson_epsilon > min
+        {
+            self.lesson_epsilon *= decay;
         }
         Ok(())
     }

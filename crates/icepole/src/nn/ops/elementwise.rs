@@ -56,7 +56,7 @@ pub(crate) fn relu_backward(x: &Matrix, grad: &Matrix, grad_x: &mut Matrix) {
         .zip(grad.as_slice())
         .zip(x.as_slice());
     for ((gx, g), &xi) in it {
-        if !(xi <= 0.0) {
+        if xi > 0.0 || xi.is_nan() {
             *gx += g;
         }
     }

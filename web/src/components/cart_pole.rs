@@ -182,21 +182,23 @@ pub fn cart_pole_lesson(props: &LessonProps) -> Html {
     html! {
         <article class="lesson-body cart-pole-lesson">
             <h2>{ "CartPole" }</h2>
-            <section class="lesson-text">
-                <p>{ "A pole stands on a hinge on top of a cart that rolls along a frictionless track. \
-                      Fifty times a second you must push the cart, left or right, with a force of \
-                      10 newtons; there is no \"do nothing\". Every step the pole stays up earns one \
-                      point. The episode ends when the pole leans more than 12° from upright, when \
-                      the cart's centre leaves the track at ±2.4 m, or after 200 steps, which in \
-                      CartPole-v0 (the version the lesson uses) counts as a perfect run." }</p>
-                <p class="note">{ "A note on the numbers: the lesson's text says the pole may lean 15°. \
-                      The environment's code, Gymnasium's and this one, ends the episode at 12° \
-                      (0.2094 rad); the 15° comes from old gym documentation. The red wedge on the \
-                      canvas marks the real limit." }</p>
-                <p>{ "Click the picture (or tab to it) and use the ← and → keys: each press is one \
-                      20 ms step with that push. Then let a random agent try, and see how soon it \
-                      fails." }</p>
-            </section>
+            if !props.settings.embed {
+                <section class="lesson-text">
+                    <p>{ "A pole stands on a hinge on top of a cart that rolls along a frictionless track. \
+                          Fifty times a second you must push the cart, left or right, with a force of \
+                          10 newtons; there is no \"do nothing\". Every step the pole stays up earns one \
+                          point. The episode ends when the pole leans more than 12° from upright, when \
+                          the cart's centre leaves the track at ±2.4 m, or after 200 steps, which in \
+                          CartPole-v0 (the version the lesson uses) counts as a perfect run." }</p>
+                    <p class="note">{ "A note on the numbers: the lesson's text says the pole may lean 15°. \
+                          The environment's code, Gymnasium's and this one, ends the episode at 12° \
+                          (0.2094 rad); the 15° comes from old gym documentation. The red wedge on the \
+                          canvas marks the real limit." }</p>
+                    <p>{ "Click the picture (or tab to it) and use the ← and → keys: each press is one \
+                          20 ms step with that push. Then let a random agent try, and see how soon it \
+                          fails." }</p>
+                </section>
+            }
             <div class="cart-pole-stage" tabindex="0" role="group" onkeydown={on_key}
                 aria-label="CartPole. Press the left or right arrow key to push the cart.">
                 <canvas ref={scene_ref} class="cart-pole-canvas" role="img"
@@ -204,19 +206,19 @@ pub fn cart_pole_lesson(props: &LessonProps) -> Html {
                     aria-label="The cart on its track with the pole; dashed red lines mark ±2.4 m and a red wedge marks ±12°." />
             </div>
             <p class="cart-pole-status" aria-live="polite">{ status }</p>
-            <div class="controls" role="group" aria-label="Push the cart">
-                <button onclick={on_left}>{ "← Push left" }</button>
-                <button onclick={on_right}>{ "Push right →" }</button>
+            <div class="controls button-row" role="group" aria-label="Push the cart">
+                <button type="button" onclick={on_left}>{ "← Push left" }</button>
+                <button type="button" onclick={on_right}>{ "Push right →" }</button>
             </div>
             <Readout state={s.sim.state()} last_push={s.sim.last_push()} />
             <h3>{ "A random agent" }</h3>
-            <div class="controls" role="group" aria-label="Random agent">
-                <button onclick={on_play} aria-pressed={s.playing.to_string()}>
+            <div class="controls button-row" role="group" aria-label="Random agent">
+                <button type="button" onclick={on_play} aria-pressed={s.playing.to_string()}>
                     { if s.playing { "Pause" } else { "Play random agent" } }
                 </button>
-                <button onclick={on_step}>{ "Step" }</button>
-                <button onclick={on_hundred}>{ "Run 100 episodes" }</button>
-                <button onclick={on_reset}>{ "Reset" }</button>
+                <button type="button" onclick={on_step}>{ "Step" }</button>
+                <button type="button" onclick={on_hundred}>{ "Run 100 episodes" }</button>
+                <button type="button" onclick={on_reset}>{ "Reset" }</button>
             </div>
             <p class="cart-pole-summary">
                 { format!("Episodes finished: {}. Mean length: {mean}.", lengths.len()) }

@@ -201,7 +201,12 @@ fn seeded_resets_match_gymnasium() {
     let obs = env.reset(&mut Pcg64::seed_from_u64(123));
     // The docstring prints 8 significant digits.
     let doc = [0.03647037, -0.0892358, -0.05592803, -0.06312564];
-    assert!(obs.iter().zip(doc).all(|(o, d): (&f32, f64)| (f64::from(*o) - d).abs() < 5e-9), "{obs:?}");
+    assert!(
+        obs.iter()
+            .zip(doc)
+            .all(|(o, d): (&f32, f64)| (f64::from(*o) - d).abs() < 5e-9),
+        "{obs:?}"
+    );
     // The default ±0.05 gives exactly half, from the same draws.
     let half = CartPole::default().reset(&mut Pcg64::seed_from_u64(123));
     assert_eq!(half, obs.map(|v| v / 2.0));

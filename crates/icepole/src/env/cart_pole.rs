@@ -52,19 +52,17 @@
 //! ```
 //! use icepole::env::Environment;
 //! use icepole::env::cart_pole::{CartPole, Push};
-//! # struct Zero;
-//! # impl rand_core::TryRng for Zero {
-//! #     type Error = core::convert::Infallible;
-//! #     fn try_next_u32(&mut self) -> Result<u32, Self::Error> { Ok(0) }
-//! #     fn try_next_u64(&mut self) -> Result<u64, Self::Error> { Ok(0) }
-//! #     fn try_fill_bytes(&mut self, d: &mut [u8]) -> Result<(), Self::Error> { d.fill(0); Ok(()) }
-//! # }
-//! # let mut rng = Zero;
-//! let mut env = CartPole::default();
-//! env.set_state([0.0, 0.0, 0.0, 0.0]);
+//! use icepole::rng::Pcg64;
+//! use rand_core::SeedableRng;
+//!
+//! let mut env = CartPole::v1();
+//! let mut rng = Pcg64::seed_from_u64(123);
+//! let obs = env.reset(&mut rng);
+//! // Gymnasium: gym.make("CartPole-v1").reset(seed=123)[0][0] == 0.01823519
+//! assert_eq!(obs[0], 0.018235186_f32);
 //! let step = env.step(Push::Right, &mut rng);
 //! assert_eq!(step.reward, 1.0);
-//! assert!(step.observation[1] > 0.0); // pushed right, the cart moves right
+//! assert!(step.observation[1] > obs[1]); // pushed right, the cart speeds up to the right
 //! ```
 
 mod config;

@@ -226,6 +226,31 @@ def frozenlake_value_iteration():
     write("frozenlake_value_iteration.json", {"gymnasium": gym.__version__, "cases": cases})
 
 
+# The lesson's three-state MDP, typed in from DESIGN.md: P[s][a] = [(p, s', r), ...].
+LESSON_MDP = [
+    [[(0.5, 0, 0.0), (0.5, 2, 0.0)], [(1.0, 2, 0.0)]],
+    [[(0.7, 0, 5.0), (0.1, 1, 0.0), (0.2, 2, 0.0)], [(0.95, 1, 0.0), (0.05, 2, 0.0)]],
+    [[(0.4, 0, 0.0), (0.6, 2, 0.0)], [(0.3, 0, -1.0), (0.3, 1, 0.0), (0.4, 2, 0.0)]],
+]
+
+
+def lesson_mdp_value_iteration():
+    """Discounted value iteration on the lesson's MDP, in plain Python."""
+    cases = []
+    for gamma in [0.5, 0.9, 0.95, 0.99]:
+        V = [0.0, 0.0, 0.0]
+        while True:
+            Q = [[sum(p * (r + gamma * V[s2]) for p, s2, r in a) for a in s] for s in LESSON_MDP]
+            V2 = [max(q) for q in Q]
+            done = max(abs(x - y) for x, y in zip(V, V2)) < 1e-12
+            V = V2
+            if done:
+                break
+        Q = [[sum(p * (r + gamma * V[s2]) for p, s2, r in a) for a in s] for s in LESSON_MDP]
+        cases.append({"gamma": gamma, "values": V, "policy": [int(np.argmax(q)) for q in Q]})
+    write("mdp_lesson_value_iteration.json", {"cases": cases})
+
+
 def main():
     numpy_pcg64()
     frozenlake_tables()
@@ -233,6 +258,7 @@ def main():
     frozenlake_random_maps()
     frozenlake_q_learning()
     frozenlake_value_iteration()
+    lesson_mdp_value_iteration()
 
 
 if __name__ == "__main__":

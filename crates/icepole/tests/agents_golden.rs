@@ -142,3 +142,25 @@ fn value_iteration_gives_the_published_optima() {
     assert_eq!(discounted(small.mdp(), 1.0).unwrap().policy, policy);
     assert_eq!(discounted(small.mdp(), 0.99).unwrap().policy, policy);
 }
+
+#[test]
+fn value_iteration_on_the_lesson_mdp_matches_python() {
+    let mdp = icepole::mdp::Mdp::lesson();
+    for case in cases(include_str!("golden/mdp_lesson_value_iteration.json")) {
+        let gamma = case["gamma"].as_f64().unwrap();
+        let solution = discounted(&mdp, gamma).unwrap();
+        for (ours, theirs) in solution.values.iter().zip(f64s(&case["values"])) {
+            assert!(
+                (ours - theirs).abs() < 1e-9,
+                "gamma {gamma}: {ours} vs {theirs}"
+            );
+        }
+        let policy: Vec<usize> = case["policy"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_u64().unwrap() as usize)
+            .collect();
+        assert_eq!(solution.policy, policy, "gamma {gamma}");
+    }
+}

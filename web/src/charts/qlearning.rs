@@ -22,6 +22,9 @@ pub const BAR_RGB: RGBColor = RGBColor(0x2a, 0x9d, 0x8f);
 
 const FONT: (&str, u32) = ("system-ui, sans-serif", 13);
 
+/// The most points a series of the return chart draws; longer runs are thinned evenly.
+const MAX_POINTS: usize = 1000;
+
 /// Background and text colours for the system theme.
 fn theme(dark: bool) -> (RGBColor, RGBColor) {
     if dark {
@@ -66,10 +69,13 @@ pub fn draw_returns(
         .light_line_style(fg.mix(0.08))
         .bold_line_style(fg.mix(0.2))
         .draw()?;
+    // At most about a thousand dots and line points, so long runs stay cheap to redraw.
+    let stride = returns.len().div_ceil(MAX_POINTS).max(1);
     chart.draw_series(
         returns
             .iter()
             .enumerate()
+            .step_by(stride)
             .filter(|(_, r)| **r > 0.0)
             .map(|(i, &r)| Circle::new((i as f64, r), 1, RETURN_RGB.filled())),
     )?;
@@ -77,6 +83,7 @@ pub fn draw_returns(
     let line: Vec<(f64, f64)> = ma
         .iter()
         .enumerate()
+        .step_by(stride)
         .map(|(i, &v)| ((i + WINDOW - 1) as f64, v))
         .collect();
     chart

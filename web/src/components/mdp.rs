@@ -160,6 +160,7 @@ pub fn mdp_lesson(props: &LessonProps) -> Html {
                     <button type="button" onclick={on_reset}>{ "Reset" }</button>
                 </div>
                 <SpeedField settings={s.clone()} on_change={props.on_change.clone()} />
+                <p class="note">{ "Here the random policy moves at most four times a second, so each transition can be followed." }</p>
                 <div class="field inline">
                     <input id="field-values" type="checkbox" checked={*show_values} onchange={on_values} />
                     <label for="field-values">{ "Show value iteration's values and greedy policy" }</label>

@@ -9,7 +9,7 @@ use web_sys::{HtmlCanvasElement, HtmlInputElement};
 use yew::prelude::*;
 
 use crate::browser;
-use crate::components::q_learning::Snapshot;
+use crate::components::q_lab::Snapshot;
 use crate::qtable_file;
 use crate::stats::returns_csv;
 

@@ -2,7 +2,9 @@
 use super::*;
 
 fn pairs(q: &[(&str, &str)]) -> Vec<(String, String)> {
-    q.iter().map(|(k, v)| (k.to_string(), v.to_string())).collect()
+    q.iter()
+        .map(|(k, v)| (k.to_string(), v.to_string()))
+        .collect()
 }
 
 #[test]
@@ -27,8 +29,11 @@ fn every_setting_round_trips_through_the_query() {
         embed: true,
         ..Settings::default()
     };
-    let q: Vec<(String, String)> =
-        s.to_pairs().into_iter().map(|(k, v)| (k.to_string(), v)).collect();
+    let q: Vec<(String, String)> = s
+        .to_pairs()
+        .into_iter()
+        .map(|(k, v)| (k.to_string(), v))
+        .collect();
     let p = parse(&q);
     assert_eq!(p.settings, s);
     assert!(p.has_seed);
@@ -50,8 +55,16 @@ fn bad_values_fall_back_to_defaults_with_a_notice_naming_both() {
     assert_eq!(p.settings, Settings::default());
     assert!(!p.has_seed);
     let names: Vec<&str> = p.notices.iter().map(|n| n.name.as_str()).collect();
-    assert_eq!(names, ["lesson", "alpha", "gamma", "episodes", "speed", "slippery", "map", "seed"]);
-    assert_eq!(p.notices[1].to_string(), "alpha=\"2\" is not valid; using alpha=0.1");
+    assert_eq!(
+        names,
+        [
+            "lesson", "alpha", "gamma", "episodes", "speed", "slippery", "map", "seed"
+        ]
+    );
+    assert_eq!(
+        p.notices[1].to_string(),
+        "alpha=\"2\" is not valid; using alpha=0.1"
+    );
     assert_eq!(p.notices[0].used, "mdp");
     assert_eq!(p.notices[6].used, "4x4");
 }
@@ -66,15 +79,26 @@ fn alpha_must_be_positive_and_gamma_may_be_zero() {
 
 #[test]
 fn named_maps_and_unknown_names() {
-    let p = parse(&pairs(&[("map", "8x8"), ("utm_source", "x"), ("embed", "1")]));
+    let p = parse(&pairs(&[
+        ("map", "8x8"),
+        ("utm_source", "x"),
+        ("embed", "1"),
+    ]));
     assert_eq!(p.settings.map, MapChoice::EightByEight);
     assert!(p.settings.embed);
     assert!(p.notices.is_empty());
-    assert_eq!(parse(&pairs(&[("map", "random")])).settings.map, MapChoice::Random);
+    assert_eq!(
+        parse(&pairs(&[("map", "random")])).settings.map,
+        MapChoice::Random
+    );
 }
 
 #[test]
 fn embed_is_written_only_when_set() {
-    let names: Vec<&str> = Settings::default().to_pairs().iter().map(|(k, _)| *k).collect();
+    let names: Vec<&str> = Settings::default()
+        .to_pairs()
+        .iter()
+        .map(|(k, _)| *k)
+        .collect();
     assert!(!names.contains(&"embed"));
 }

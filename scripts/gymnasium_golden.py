@@ -89,6 +89,17 @@ def frozenlake_tables():
                 for s in range(env.observation_space.n)
             ]
             cases.append({"map": name, "slippery": slippery, "P": table})
+    # Gymnasium >= 1.2.1: a chosen success rate and reward schedule (goal, hole, frozen).
+    for success_rate, rewards in [(0.5, (5, -1, 0)), (0.8, (1, -2, -0.25))]:
+        env = gym.make("FrozenLake-v1", map_name="4x4", is_slippery=True,
+                       success_rate=success_rate, reward_schedule=rewards).unwrapped
+        table = [
+            [[[float(p), int(s2), float(r), bool(t)] for (p, s2, r, t) in env.P[s][a]]
+             for a in range(4)]
+            for s in range(env.observation_space.n)
+        ]
+        cases.append({"map": "4x4", "slippery": True, "success_rate": success_rate,
+                      "reward_schedule": list(rewards), "P": table})
     write("frozenlake_tables.json", {"gymnasium": gym.__version__, "cases": cases})
 
 

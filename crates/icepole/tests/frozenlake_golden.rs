@@ -4,7 +4,7 @@
 use core::num::NonZeroUsize;
 
 use icepole::env::Environment;
-use icepole::env::frozen_lake::{Direction, FrozenLake, Map};
+use icepole::env::frozen_lake::{Direction, FrozenLake, FrozenLakeOptions, Map, RewardSchedule};
 use icepole::env::time_limit::TimeLimit;
 use icepole::rng::Pcg64;
 use rand_core::SeedableRng;
@@ -26,11 +26,35 @@ fn map_named(name: &str) -> Map {
 #[test]
 fn transition_tables_match_gymnasium_entry_for_entry() {
     let cases = cases(include_str!("golden/frozenlake_tables.json"));
-    assert_eq!(cases.len(), 8);
+    assert_eq!(cases.len(), 10);
     for case in cases {
         let map = map_named(case["map"].as_str().unwrap());
         let slippery = case["slippery"].as_bool().unwrap();
-        let env = FrozenLake::new(map, slippery);
+        let env = match case["success_rate"].as_f64() {
+            None => FrozenLake::new(map, slippery),
+            Some(success_rate) => {
+                let r: Vec<f64> = case["reward_schedule"]
+                    .as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|v| v.as_f64().unwrap())
+                    .collect();
+                let rewards = RewardSchedule {
+                    goal: r[0],
+                    hole: r[1],
+                    frozen: r[2],
+                };
+                FrozenLake::with_options(
+                    map,
+                    FrozenLakeOptions {
+                        slippery,
+                        success_rate,
+                        rewards,
+                    },
+                )
+                .unwrap()
+            }
+        };
         let table = case["P"].as_array().unwrap();
         assert_eq!(env.mdp().n_states(), table.len());
         for (s, actions) in table.iter().enumerate() {

@@ -90,7 +90,9 @@ impl MapChoice {
             "random" => Some(MapChoice::Random),
             rows if !rows.is_empty()
                 && rows.len() <= 1200
-                && rows.chars().all(|c| matches!(c, 'S' | 'F' | 'H' | 'G' | ',')) =>
+                && rows
+                    .chars()
+                    .all(|c| matches!(c, 'S' | 'F' | 'H' | 'G' | ',')) =>
             {
                 Some(MapChoice::Rows(rows.to_string()))
             }
@@ -168,7 +170,11 @@ pub struct Notice {
 
 impl core::fmt::Display for Notice {
     fn fmt(&self, f: &mut core::fmt::Formatter<'_>) -> core::fmt::Result {
-        write!(f, "{}={:?} is not valid; using {}={}", self.name, self.value, self.name, self.used)
+        write!(
+            f,
+            "{}={:?} is not valid; using {}={}",
+            self.name, self.value, self.name, self.used
+        )
     }
 }
 
@@ -193,16 +199,24 @@ pub fn parse(pairs: &[(String, String)]) -> Parsed {
         let v = value.trim();
         let ok = match name.as_str() {
             "lesson" => Lesson::from_id(v).map(|l| s.lesson = l).is_some(),
-            "seed" => v.parse::<u64>().ok().map(|x| (s.seed, has_seed) = (x, true)).is_some(),
+            "seed" => v
+                .parse::<u64>()
+                .ok()
+                .map(|x| (s.seed, has_seed) = (x, true))
+                .is_some(),
             "map" => MapChoice::from_query(v).map(|m| s.map = m).is_some(),
             "slippery" => parse_bool(v).map(|b| s.slippery = b).is_some(),
             "alpha" => in_range(v, 0.0, 1.0, false).map(|x| s.alpha = x).is_some(),
             "gamma" => in_range(v, 0.0, 1.0, true).map(|x| s.gamma = x).is_some(),
-            "episodes" => int_in(v, limits::EPISODES).map(|x| s.episodes = x).is_some(),
+            "episodes" => int_in(v, limits::EPISODES)
+                .map(|x| s.episodes = x)
+                .is_some(),
             "speed" => int_in(v, limits::SPEED).map(|x| s.speed = x).is_some(),
             "embed" => parse_bool(v).map(|b| s.embed = b).is_some(),
             "recipe" => Recipe::from_id(v).map(|r| s.recipe = r).is_some(),
-            "draw_every" => int_in(v, (1, DRAW_EVERY_MAX)).map(|n| s.draw_every = n).is_some(),
+            "draw_every" => int_in(v, (1, DRAW_EVERY_MAX))
+                .map(|n| s.draw_every = n)
+                .is_some(),
             key if spec_of(key).is_some() => spec_of(key)
                 .and_then(|spec| parse_value(spec, v).ok())
                 .map(|x| s.dqn.set(key, x))
@@ -211,10 +225,18 @@ pub fn parse(pairs: &[(String, String)]) -> Parsed {
         };
         if !ok {
             let used = default_of(name, &d);
-            notices.push(Notice { name: name.clone(), value: value.clone(), used });
+            notices.push(Notice {
+                name: name.clone(),
+                value: value.clone(),
+                used,
+            });
         }
     }
-    Parsed { settings: s, has_seed, notices }
+    Parsed {
+        settings: s,
+        has_seed,
+        notices,
+    }
 }
 
 fn default_of(name: &str, d: &Settings) -> String {

@@ -164,6 +164,10 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
         let caption = format!("{title}: mean of {} seeds", side.averages.len());
         let label = side_text(title, &side);
         let draw: DrawChart = Rc::new(move |c: &HtmlCanvasElement| {
+            // Nothing to draw before the first comparison: keeps the lesson quick to open.
+            if side.averages.is_empty() {
+                return Ok(());
+            }
             let (m, lo, hi) = mean_band(&side.averages);
             draw_band(c, &caption, (&m, &lo, &hi), side.optimum, episodes, dark)
         });

@@ -10,7 +10,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use icepole::agents::{QLearning, QLearningConfig};
 use icepole::env::Environment;
 use icepole::env::frozen_lake::{Direction, FrozenLake};
-use icepole::rng::{NormalSampler, Pcg64};
+use icepole::rng::{NormalSampler, Pcg64, Ziggurat};
 use rand_core::SeedableRng;
 
 fn lesson_run(seed: u64) -> usize {
@@ -29,7 +29,8 @@ fn bench(c: &mut Criterion) {
             black_box(lesson_run(black_box(seed)))
         })
     });
-    // Its parts, per environment step: the four noise draws and one slippery step.
+    // Its parts, per environment step: the four noise draws (polar, then the ziggurat the
+    // run uses) and one slippery step.
     let mut rng = Pcg64::seed_from_u64(0);
     let mut normal = NormalSampler::new();
     c.bench_function("q_learning/parts/four_normals", |b| {
@@ -37,6 +38,16 @@ fn bench(c: &mut Criterion) {
             let mut sum = 0.0;
             for _ in 0..4 {
                 sum += normal.sample(&mut rng);
+            }
+            black_box(sum)
+        })
+    });
+    let ziggurat = Ziggurat::new();
+    c.bench_function("q_learning/parts/four_ziggurat_normals", |b| {
+        b.iter(|| {
+            let mut sum = 0.0;
+            for _ in 0..4 {
+                sum += ziggurat.sample(&mut rng);
             }
             black_box(sum)
         })

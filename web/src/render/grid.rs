@@ -149,7 +149,7 @@ pub fn paint(ctx: &CanvasRenderingContext2d, width: f64, height: f64, view: &Gri
         }
         ctx.set_fill_style_str(&css(palette::AGENT));
         ctx.begin_path();
-        let _ = ctx.arc(cx, cy, size * 0.2, 0.0, std::f64::consts::TAU);
+        let _ = ctx.arc(cx, cy, size * 0.15, 0.0, std::f64::consts::TAU);
         ctx.fill();
     }
 }
@@ -214,7 +214,7 @@ fn arrow(
     dashed: bool,
 ) {
     let (ux, uy) = unit(d);
-    let (len, head) = (size * 0.42, size * 0.12);
+    let (len, head) = (size * 0.45, size * 0.12);
     let (tx, ty) = (cx + ux * len, cy + uy * len);
     ctx.set_stroke_style_str(colour);
     ctx.set_fill_style_str(colour);

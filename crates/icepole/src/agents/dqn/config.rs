@@ -149,6 +149,14 @@ impl DqnConfig {
     /// `min(len, 64)` transitions, targets from the online network itself, the lesson's
     /// per-episode log-decay ε, the time limit treated as terminal, CartPole-v0, 1000
     /// episodes, solved at a trailing-100 mean of 195 from episode 100 on.
+    ///
+    /// Two things differ only in form: the lesson's replay loop runs the network once per
+    /// sampled transition, for Q(s) and for the target's max Q(s'), all with the same online
+    /// weights before the Adam step; icepole runs the same numbers as two batches. And the
+    /// arithmetic is `f64` where PyTorch's was `float32`. Every random draw (initialisation,
+    /// exploration, `action_space.sample()`, `random.sample`, resets) comes from one seeded
+    /// RNG rather than four, so a seed here is not a seed there; over seeds the recipe solves
+    /// as often as the lesson's PyTorch code does (5 of seeds 0-9, 32 of 0-49).
     pub fn lesson() -> Self {
         Self {
             hidden: vec![24, 48],

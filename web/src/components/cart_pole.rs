@@ -56,11 +56,11 @@ fn frame(stage: &mut Stage, timestamp: f64, scene: &NodeRef, chart: &NodeRef) ->
     if let Some((_, ctx)) = context_2d(scene) {
         let _ = cart_pole::draw(&ctx, state);
     }
-    if stage.charted != Some(sim.lengths().len()) {
-        if let Some((canvas, _)) = context_2d(chart) {
-            let _ = draw_episode_lengths(&canvas, sim.lengths(), MAX_STEPS);
-            stage.charted = Some(sim.lengths().len());
-        }
+    if stage.charted != Some(sim.lengths().len())
+        && let Some((canvas, _)) = context_2d(chart)
+    {
+        let _ = draw_episode_lengths(&canvas, sim.lengths(), MAX_STEPS);
+        stage.charted = Some(sim.lengths().len());
     }
     // The read-out is DOM: refresh it at most ten times a second.
     if changed && timestamp - stage.last_ui_update > 100.0 {

@@ -37,10 +37,10 @@ impl FrameLoop {
         let (again, pending_inner) = (Rc::downgrade(&callback), pending.clone());
         *callback.borrow_mut() = Some(Closure::new(move |timestamp: f64| {
             pending_inner.set(None);
-            if on_frame(timestamp) {
-                if let Some(cb) = again.upgrade() {
-                    pending_inner.set(cb.borrow().as_ref().and_then(request));
-                }
+            if on_frame(timestamp)
+                && let Some(cb) = again.upgrade()
+            {
+                pending_inner.set(cb.borrow().as_ref().and_then(request));
             }
         }));
         pending.set(callback.borrow().as_ref().and_then(request));

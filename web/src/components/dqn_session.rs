@@ -167,10 +167,10 @@ impl DqnSession {
             }
             let state = self.trainer.env().inner().state();
             let ended = self.trainer.episode_lengths().len() > before;
-            if let Some((_, states)) = &mut self.recording {
-                if !ended {
-                    states.push(state);
-                }
+            if let Some((_, states)) = &mut self.recording
+                && !ended
+            {
+                states.push(state);
             }
             if ended {
                 self.end_episode(state);
@@ -190,7 +190,7 @@ impl DqnSession {
             self.drawn = Some(done);
         }
         let next = self.trainer.episode_lengths().len();
-        if next % self.draw_every as usize == 0 && !self.trainer.is_finished() {
+        if next.is_multiple_of(self.draw_every as usize) && !self.trainer.is_finished() {
             self.recording = Some((next, vec![first_state]));
         }
     }

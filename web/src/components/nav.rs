@@ -15,9 +15,13 @@ pub struct LessonNavProps {
     pub on_change: Callback<Settings>,
 }
 
-/// Whether a lesson is still to come (the next part of the app brings it).
+/// Lessons listed before their part of the app is built; the list says "coming next" for
+/// them. Empty now that CartPole and the DQN have landed.
+pub const COMING_NEXT: &[Lesson] = &[];
+
+/// Whether a lesson is still to come.
 pub fn is_coming_next(lesson: Lesson) -> bool {
-    matches!(lesson, Lesson::CartPole | Lesson::Dqn)
+    COMING_NEXT.contains(&lesson)
 }
 
 /// The list of lessons.

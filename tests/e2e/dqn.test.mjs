@@ -28,13 +28,16 @@ async function openDqn(page) {
   await page.waitForSelector('.dqn-lesson canvas.survival', { timeout: 5_000 });
 }
 
-/** How many pixels of `selector`'s canvas have exactly the colour `rgb`. */
+/** How many pixels of `selector`'s canvas have (nearly) the colour `rgb`. */
 function countColour(page, selector, rgb) {
   return page.evaluate(([selector, [r, g, b]]) => {
     const c = document.querySelector(selector);
     const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
     let n = 0;
-    for (let i = 0; i < d.length; i += 4) if (d[i] === r && d[i + 1] === g && d[i + 2] === b) n += 1;
+    // Within 24 of each channel: antialiased edges are mixed with white, not near the colour.
+    for (let i = 0; i < d.length; i += 4) {
+      if (Math.abs(d[i] - r) <= 24 && Math.abs(d[i + 1] - g) <= 24 && Math.abs(d[i + 2] - b) <= 24) n += 1;
+    }
     return n;
   }, [selector, rgb]);
 }

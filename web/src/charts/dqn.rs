@@ -85,10 +85,10 @@ pub fn draw_survival(canvas: &HtmlCanvasElement, lengths: &[u32], solved_at: f64
     chart
         .draw_series(std::iter::once(PathElement::new(
             [(0.0, solved_at), (episodes, solved_at)],
-            SOLVED_RGB,
+            SOLVED_RGB.stroke_width(2),
         )))?
         .label(format!("solved: mean {solved_at}"))
-        .legend(|(x, y)| PathElement::new([(x, y), (x + 16, y)], SOLVED_RGB));
+        .legend(|(x, y)| PathElement::new([(x, y), (x + 16, y)], SOLVED_RGB.stroke_width(2)));
     chart
         .configure_series_labels()
         .position(SeriesLabelPosition::UpperLeft)

@@ -32,13 +32,22 @@ const mimeTypes = {
 
 let serverPromise;
 let browserPromise;
+let server;
+let launched;
+
+// Registered at import, on the file's root: a hook registered inside a test would run when
+// that test ends and close the browser under the next one.
+after(async () => {
+  await launched?.close();
+  server?.close();
+});
 
 /** Serves `distDir` below `subPath` on a free loopback port; resolves to the app's base URL. */
 export function appBaseUrl() {
   serverPromise ??= (async () => {
     assert.ok(existsSync(path.join(distDir, 'index.html')),
       `no release build at ${distDir}: run \`trunk build --release\` first`);
-    const server = createServer(async (req, res) => {
+    server = createServer(async (req, res) => {
       const url = new URL(req.url, 'http://127.0.0.1');
       if (!url.pathname.startsWith(subPath)) {
         res.writeHead(404).end('outside the app\'s sub-path');
@@ -62,7 +71,6 @@ export function appBaseUrl() {
       }
     });
     await new Promise((resolve) => server.listen(0, '127.0.0.1', resolve));
-    after(() => server.close());
     return `http://127.0.0.1:${server.address().port}${subPath}`;
   })();
   return serverPromise;
@@ -74,11 +82,10 @@ export function appBaseUrl() {
  */
 export function browser() {
   browserPromise ??= (async () => {
-    const launched = await chromium.launch({
+    launched = await chromium.launch({
       executablePath: process.env.CHROMIUM ?? '/usr/bin/chromium',
       args: chromiumArgs,
     });
-    after(() => launched.close());
     return launched;
   })();
   return browserPromise;

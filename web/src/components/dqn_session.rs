@@ -440,8 +440,19 @@ mod tests {
         assert_eq!(s.network_json(), before);
         assert!(!s.finished());
         s.load_network_json(&before).unwrap();
-        assert_eq!(s.network_json(), before);
         assert!(s.finished());
+        // Without serde_json's float_roundtrip (20 KB of wasm, gzipped) a number may read back
+        // one ulp off; the loaded network still acts as the saved one did.
+        let mut original = DqnSession::new(Recipe::Lesson, &Overrides::default(), 1, 10).unwrap();
+        for state in [[0.0; 4], [0.1, -0.5, 0.05, 1.0], [-2.0, 1.5, -0.2, -2.0]] {
+            let (a, b) = (s.q_values(state), original.q_values(state));
+            assert!(
+                a.iter()
+                    .zip(&b)
+                    .all(|(x, y)| (x - y).abs() <= 1e-12 * y.abs().max(1.0)),
+                "{a:?} vs {b:?}"
+            );
+        }
     }
 
     #[test]

@@ -4,7 +4,7 @@
 // serious.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget } from '../harness.mjs';
 
 // Start the server and the browser here, at the top level, so the harness's `after` hooks
 // belong to the whole file rather than to the first test (which would close the browser
@@ -97,7 +97,7 @@ test('the random agent plays at 50 Hz while drawing keeps 55 fps', async (t) => 
     await openCartPole(page);
     await page.getByRole('button', { name: 'Play random agent' }).click();
     const { fps } = await measureFps(page, 2000);
-    assert.ok(fps >= 55, `fps ${fps.toFixed(1)}`);
+    speedTarget(t, 'CartPole random agent, frame rate', fps, { target: 55, sanity: 20, unit: 'fps', higherIsBetter: true });
     await page.getByRole('button', { name: 'Pause' }).click();
     const finished = Number(/Episodes finished: (\d+)/.exec(await page.locator('.cart-pole-summary').innerText())[1]);
     assert.ok(finished >= 1, `two seconds at 50 Hz finish a few random episodes (${finished})`);

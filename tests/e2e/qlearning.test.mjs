@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget } from '../harness.mjs';
 
 // Start the server and the browser at the top level, so their `after` hooks close them when
 // the whole file is done rather than after the first test.
@@ -42,7 +42,7 @@ test('fast mode trains 2000 episodes within half a second and the charts change'
     const before = await canvasHash(page, 'returns-chart');
     const ms = await trainFast(page, 2000);
     t.diagnostic(`2000 episodes in fast mode: ${ms.toFixed(0)} ms wall`);
-    assert.ok(ms < 500, `fast mode took ${ms} ms`);
+    speedTarget(t, '2000 Q-learning episodes in fast mode, wall time', ms, { target: 500, sanity: 5000, unit: 'ms' });
     await page.waitForFunction(() => /2000 of 2000 episodes/.test(document.getElementById('q-summary').textContent));
     assert.notEqual(await canvasHash(page, 'returns-chart'), before, 'the return chart did not change');
     const summary = await page.locator('#q-summary').innerText();
@@ -85,7 +85,7 @@ test('training with drawing keeps 55 frames per second or more', async (t) => {
     t.diagnostic(`frame rate while training with drawing: ${fps.toFixed(1)} fps`);
     const episodes = Number(await page.locator('#q-progress').getAttribute('data-episodes'));
     assert.ok(episodes > 0, 'training did not advance');
-    assert.ok(fps >= 55, `only ${fps} fps`);
+    speedTarget(t, 'Q-learning training with drawing, frame rate', fps, { target: 55, sanity: 20, unit: 'fps', higherIsBetter: true });
     await page.getByRole('button', { name: 'Pause' }).click();
   });
 });

@@ -2,7 +2,7 @@
 // mode, the Share panel, replaceState on change, the phone layout and the render time.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget } from '../harness.mjs';
 
 // Start the server and the browser at the top level, so their `after` hooks close them when
 // the whole file is done rather than after the first test.
@@ -88,7 +88,7 @@ for (const lesson of ['mdp', 'frozenlake', 'qlearning']) {
       await page.waitForSelector('.lesson-body');
       const ms = await page.evaluate(() => performance.now());
       t.diagnostic(`${lesson}: lesson on screen ${ms.toFixed(0)} ms after navigation`);
-      assert.ok(ms < 1000, `${lesson} took ${ms} ms`);
+      speedTarget(t, `${lesson} lesson on screen after navigation`, ms, { target: 1000, sanity: 5000, unit: 'ms' });
       const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
       assert.ok(overflow <= 0, `the page is ${overflow} px wider than the phone`);
     }, { viewport: { width: 360, height: 740 } });

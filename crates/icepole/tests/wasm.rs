@@ -2,7 +2,7 @@
 //! and as NumPy and Gymnasium do. Run by `wasm-pack test --headless --chrome crates/icepole`.
 #![cfg(target_arch = "wasm32")]
 
-use icepole::agents::{QLearning, QLearningConfig};
+use icepole::agents::{NoiseSampler, QLearning, QLearningConfig};
 use icepole::env::frozen_lake::FrozenLake;
 use icepole::rng::Pcg64;
 use rand_core::{Rng, SeedableRng};
@@ -41,7 +41,12 @@ fn q_learning_runs_match_gymnasium_in_the_browser() {
         let slippery = case["slippery"].as_bool().unwrap();
         let seed = case["seed"].as_u64().unwrap();
         let env = FrozenLake::four_by_four(slippery).with_time_limit();
-        let mut run = QLearning::new(env, QLearningConfig::lesson()).unwrap();
+        // The polar sampler draws NumPy's legacy `randn` numbers, so the run is Python's own.
+        let config = QLearningConfig {
+            noise_sampler: NoiseSampler::LegacyPolar,
+            ..QLearningConfig::lesson()
+        };
+        let mut run = QLearning::new(env, config).unwrap();
         run.run(&mut Pcg64::seed_from_u64(seed));
         assert_eq!(run.env_steps(), case["env_steps"].as_u64().unwrap());
         let returns: Vec<f64> = case["returns"]

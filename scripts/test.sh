@@ -24,7 +24,7 @@ step "clippy (native)" cargo clippy --workspace --all-targets --locked -- -D war
 step "clippy (wasm32)" cargo clippy -p icepole -p icepole-web --all-targets --locked \
   --target wasm32-unknown-unknown -- -D warnings
 # wasm32v1-none has no std at all: the core building there proves no std crept in.
-step "core builds without std" cargo build -p icepole --locked --target wasm32v1-none
+step "core builds without std" cargo build -p icepole --locked --no-default-features --target wasm32v1-none
 step "cargo doc" env RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked
 step "cargo test" cargo test --workspace --locked
 step "wasm-pack test: core" wasm-pack test --headless --chrome crates/icepole

@@ -35,6 +35,7 @@
 mod adam;
 mod error;
 mod kernels;
+mod lanes;
 mod linear;
 mod matrix;
 mod mlp;

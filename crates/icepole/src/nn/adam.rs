@@ -115,26 +115,89 @@ impl Adam {
                 self.m.push(alloc::vec![0.0; param.as_slice().len()]);
                 self.v.push(alloc::vec![0.0; param.as_slice().len()]);
             }
+            let coefficients = Coefficients {
+                step_size,
+                weight,
+                beta2,
+                bias_correction2_sqrt,
+                eps,
+            };
             let (m, v) = (&mut self.m[k], &mut self.v[k]);
-            let it = param
-                .as_mut_slice()
-                .iter_mut()
-                .zip(grad.as_slice())
-                .zip(m.iter_mut().zip(v.iter_mut()));
-            for ((p, &g), (m, v)) in it {
-                // torch.lerp: start + w·(end - start) for w < 0.5.
-                *m = if weight < 0.5 {
-                    *m + weight * (g - *m)
-                } else {
-                    g - (g - *m) * (1.0 - weight)
-                };
-                *v = *v * beta2 + (1.0 - beta2) * g * g;
-                let denom = libm::sqrt(*v) / bias_correction2_sqrt + eps;
-                *p += -step_size * (*m / denom);
-            }
+            coefficients.apply(param.as_mut_slice(), grad.as_slice(), m, v);
         }
         Ok(())
     }
+}
+
+/// What one step's element updates share.
+struct Coefficients {
+    step_size: f64,
+    weight: f64,
+    beta2: f64,
+    bias_correction2_sqrt: f64,
+    eps: f64,
+}
+
+impl Coefficients {
+    /// The element updates of one tensor, in a loop the compiler turns into SIMD (the lerp's
+    /// branch is decided once, outside it).
+    #[inline]
+    fn apply(&self, params: &mut [f64], grads: &[f64], m: &mut [f64], v: &mut [f64]) {
+        // torch.lerp(start, end, w): start + w·(end - start) for w < 0.5, else
+        // end - (end - start)·(1 - w).
+        if self.weight < 0.5 {
+            let w = self.weight;
+            self.elements(params, grads, m, v, |m, g| m + w * (g - m));
+        } else {
+            let w = 1.0 - self.weight;
+            self.elements(params, grads, m, v, |m, g| g - (g - m) * w);
+        }
+    }
+
+    #[inline(always)]
+    fn elements(
+        &self,
+        params: &mut [f64],
+        grads: &[f64],
+        m: &mut [f64],
+        v: &mut [f64],
+        lerp: impl Fn(f64, f64) -> f64,
+    ) {
+        let (beta2, eps, step_size) = (self.beta2, self.eps, self.step_size);
+        let it = params.iter_mut().zip(grads).zip(m.iter_mut().zip(v));
+        for ((p, &g), (m, v)) in it {
+            *m = flush_subnormal(lerp(*m, g));
+            *v = flush_subnormal(*v * beta2 + (1.0 - beta2) * g * g);
+            let denom = sqrt(*v) / self.bias_correction2_sqrt + eps;
+            *p += -step_size * (*m / denom);
+        }
+    }
+}
+
+/// √x, correctly rounded on every path. With std it is the instruction the compiler knows how
+/// to vectorise; libm's version, for no_std, is an opaque single-lane one.
+#[inline(always)]
+fn sqrt(x: f64) -> f64 {
+    #[cfg(feature = "std")]
+    {
+        x.sqrt()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::sqrt(x)
+    }
+}
+
+/// `x`, or 0 if `x` is subnormal.
+///
+/// A moment of a weight whose gradient stays 0 (a dead ReLU unit) decays geometrically until it
+/// sticks on the smallest subnormals (0.9 times the least subnormal rounds back to it), and from
+/// then on every step pays the processor's slow path for subnormal arithmetic: it made whole
+/// updates ten times slower. Below `f64::MIN_POSITIVE` a moment cannot move a weight by one ulp
+/// of anything but a subnormal weight, so flushing it leaves every result as PyTorch's.
+#[inline]
+fn flush_subnormal(x: f64) -> f64 {
+    if x.abs() < f64::MIN_POSITIVE { 0.0 } else { x }
 }
 
 /// Scales the gradients of `params` so that their global 2-norm is at most `max_norm`, as

@@ -1,9 +1,21 @@
 //! The inner loops: matrix products on raw row-major slices.
 //!
-//! Each loop runs along contiguous memory so the compiler can vectorise it. The dot product
-//! keeps four partial sums (a different summation order from a naive loop, well inside 1e-12 of
-//! PyTorch's results for these sizes). Zero multipliers are skipped: after a ReLU about half of
-//! them are zero, and skipping them changes no result.
+//! The batch products (`matmul_nn_acc` and the two built on it) fix one rule: every output
+//! element is its starting value plus its products added one at a time in index order, each
+//! product rounded before it is added (Rust never fuses a multiply and an add on its own). The
+//! loops are free to block rows and columns however runs fastest, because the rule fixes every
+//! bit of the result: the SIMD width of the machine (SSE2, AVX, wasm's simd128) cannot change
+//! it, so a seed trains the same network natively and in the browser.
+//!
+//! Zero multipliers are skipped where that pays (after a ReLU about half of them are zero).
+//! Skipping changes no result: a sum that starts at +0 can never become -0, so adding a ±0
+//! product leaves it as it was.
+//!
+//! The dot product behind `matmul_nt` (single states, for acting) keeps four partial sums, a
+//! different order from the batch rule, well inside 1e-12 of PyTorch's results at these sizes.
+
+use super::lanes::F64x2;
+use alloc::vec::Vec;
 
 /// `a · b` over equal-length slices, with four partial sums.
 #[inline]
@@ -24,15 +36,8 @@ pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
     (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
 }
 
-/// `y += s * x` over equal-length slices.
-#[inline]
-pub(crate) fn axpy(y: &mut [f64], s: f64, x: &[f64]) {
-    for (yi, xi) in y.iter_mut().zip(x) {
-        *yi += s * xi;
-    }
-}
-
-/// `c = a · bᵀ`, with `a` m x k, `b` n x k and `c` m x n (a layer's `x · Wᵀ`).
+/// `c = a · bᵀ`, with `a` m x k, `b` n x k and `c` m x n (a layer's `x · Wᵀ`), one dot product
+/// per element: the cheapest form for a single row.
 pub(crate) fn matmul_nt(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
     for i in 0..m {
         let a_row = &a[i * k..(i + 1) * k];
@@ -43,52 +48,34 @@ pub(crate) fn matmul_nt(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize,
     }
 }
 
-/// `c = a · bᵀ` as `a · (bᵀ)` through a transposed copy of `b` in `scratch`: the row-by-row
-/// form, which skips the zeros a ReLU leaves in `a` (about half of them). Worth the copy of
-/// `b` for a batch, not for one row.
+/// `c = a · bᵀ` as `a · (bᵀ)` through a transposed copy of `b` in `scratch`, by the batch rule.
+/// Worth the copy of `b` for a batch, not for one row.
 pub(crate) fn matmul_nt_transposed(
     a: &[f64],
     b: &[f64],
     c: &mut [f64],
     (m, k, n): (usize, usize, usize),
-    scratch: &mut alloc::vec::Vec<f64>,
+    scratch: &mut Vec<f64>,
 ) {
-    scratch.clear();
-    scratch.resize(k * n, 0.0);
-    for j in 0..n {
-        for p in 0..k {
-            scratch[p * n + j] = b[j * k + p];
-        }
-    }
+    transpose_into(b, n, k, scratch);
     c.fill(0.0);
     matmul_nn_acc(a, scratch, c, m, k, n);
 }
 
-/// `c += a · b`, with `a` m x k, `b` k x n and `c` m x n.
-pub(crate) fn matmul_nn_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
-    for i in 0..m {
-        let c_row = &mut c[i * n..(i + 1) * n];
-        for (p, &s) in a[i * k..(i + 1) * k].iter().enumerate() {
-            if s != 0.0 {
-                axpy(c_row, s, &b[p * n..(p + 1) * n]);
-            }
-        }
-    }
+/// `c += aᵀ · b`, with `a` m x k, `b` m x n and `c` k x n (a weight gradient `dYᵀ · X`), by the
+/// batch rule, through a transposed copy of `a` in `scratch`.
+pub(crate) fn matmul_tn_acc(
+    a: &[f64],
+    b: &[f64],
+    c: &mut [f64],
+    (m, k, n): (usize, usize, usize),
+    scratch: &mut Vec<f64>,
+) {
+    transpose_into(a, m, k, scratch);
+    matmul_nn_acc(scratch, b, c, k, m, n);
 }
 
-/// `c += aᵀ · b`, with `a` m x k, `b` m x n and `c` k x n (a weight gradient `dYᵀ · X`).
-pub(crate) fn matmul_tn_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
-    for i in 0..m {
-        let b_row = &b[i * n..(i + 1) * n];
-        for (p, &s) in a[i * k..(i + 1) * k].iter().enumerate() {
-            if s != 0.0 {
-                axpy(&mut c[p * n..(p + 1) * n], s, b_row);
-            }
-        }
-    }
-}
-
-/// `c += a · bᵀ`, with `a` m x k, `b` n x k and `c` m x n.
+/// `c += a · bᵀ`, with `a` m x k, `b` n x k and `c` m x n, one dot product per element.
 pub(crate) fn matmul_nt_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
     for i in 0..m {
         let a_row = &a[i * k..(i + 1) * k];
@@ -96,5 +83,270 @@ pub(crate) fn matmul_nt_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: us
         for (j, cij) in c_row.iter_mut().enumerate() {
             *cij += dot(a_row, &b[j * k..(j + 1) * k]);
         }
+    }
+}
+
+/// `c += a · b`, with `a` m x k, `b` k x n and `c` m x n, by the batch rule.
+///
+/// Wide outputs go a row at a time: the row's nonzero multipliers are gathered once, then each
+/// block of columns stays in registers while they are added in. Outputs two or four columns
+/// wide (the Q-values, a 4-input layer's weight gradient) go several rows at a time instead, so
+/// that the additions of different rows overlap rather than wait on each other.
+pub(crate) fn matmul_nn_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
+    let (a, b, c) = (&a[..m * k], &b[..k * n], &mut c[..m * n]);
+    if k == 0 || n == 0 {
+        return;
+    }
+    match n {
+        2 => narrow::<8, 1>(a, b, c, k),
+        4 => narrow::<4, 2>(a, b, c, k),
+        _ => {
+            for (a_row, c_row) in a.chunks_exact(k).zip(c.chunks_exact_mut(n)) {
+                wide_row(a_row, b, c_row);
+            }
+        }
+    }
+}
+
+/// The widest block of output columns kept in registers, in pairs: as many independent sums as
+/// fit beside the operands, so that the adds need not wait on each other and a multiplier's
+/// bookkeeping is paid once for many columns. Measured on the 4-24-48-2 update: 16 columns
+/// (eight two-lane registers) for SSE2 and wasm simd128, 48 (twelve four-lane registers) with
+/// AVX.
+#[cfg(target_feature = "avx")]
+const WIDEST_PAIRS: usize = 24;
+#[cfg(not(target_feature = "avx"))]
+const WIDEST_PAIRS: usize = 8;
+
+/// How many multipliers of a row are gathered at a time, in a buffer on the stack.
+const GATHER: usize = 64;
+
+/// `c_row += a_row · b` for one row, skipping zero multipliers.
+fn wide_row(a_row: &[f64], b: &[f64], c_row: &mut [f64]) {
+    let n = c_row.len();
+    for (chunk, a_part) in a_row.chunks(GATHER).enumerate() {
+        // Branch-free gathering: a ReLU's zeros fall at random, which no branch predicts.
+        let mut nonzero = [0u8; GATHER];
+        let mut len = 0;
+        for (q, &s) in a_part.iter().enumerate() {
+            nonzero[len] = q as u8;
+            len += usize::from(s != 0.0);
+        }
+        let (nonzero, b) = (&nonzero[..len], &b[chunk * GATHER * n..]);
+        let mut j = 0;
+        while j + 2 * WIDEST_PAIRS <= n {
+            column_block::<WIDEST_PAIRS>(nonzero, a_part, b, j, c_row);
+            j += 2 * WIDEST_PAIRS;
+        }
+        if cfg!(target_feature = "avx") && j + 24 <= n {
+            column_block::<12>(nonzero, a_part, b, j, c_row);
+            j += 24;
+        }
+        while j + 16 <= n {
+            column_block::<8>(nonzero, a_part, b, j, c_row);
+            j += 16;
+        }
+        if j + 8 <= n {
+            column_block::<4>(nonzero, a_part, b, j, c_row);
+            j += 8;
+        }
+        if j + 4 <= n {
+            column_block::<2>(nonzero, a_part, b, j, c_row);
+            j += 4;
+        }
+        if j + 2 <= n {
+            column_block::<1>(nonzero, a_part, b, j, c_row);
+            j += 2;
+        }
+        if j < n {
+            let mut sum = c_row[j];
+            for &p in nonzero {
+                sum += a_part[usize::from(p)] * b[usize::from(p) * n + j];
+            }
+            c_row[j] = sum;
+        }
+    }
+}
+
+/// Columns `j..j + 2·PAIRS` of one output row: `c[j..] += Σ a[p] · b[p, j..]` over the
+/// `nonzero` p.
+#[inline(always)]
+fn column_block<const PAIRS: usize>(
+    nonzero: &[u8],
+    a: &[f64],
+    b: &[f64],
+    j: usize,
+    c_row: &mut [f64],
+) {
+    let n = c_row.len();
+    let out = &mut c_row[j..j + 2 * PAIRS];
+    let mut acc = [F64x2::splat(0.0); PAIRS];
+    for (sum, pair) in acc.iter_mut().zip(out.chunks_exact(2)) {
+        *sum = F64x2::load(pair);
+    }
+    for &p in nonzero {
+        let s = F64x2::splat(a[usize::from(p)]);
+        let start = usize::from(p) * n + j;
+        let row = &b[start..start + 2 * PAIRS];
+        for (sum, pair) in acc.iter_mut().zip(row.chunks_exact(2)) {
+            *sum = sum.add_product(s, F64x2::load(pair));
+        }
+    }
+    for (sum, pair) in acc.iter().zip(out.chunks_exact_mut(2)) {
+        sum.store(pair);
+    }
+}
+
+/// `c += a · b` for an output 2·PAIRS columns wide, R rows at a time (then one at a time for
+/// the rest), without skipping zeros: with so few columns a row's gathering would cost more
+/// than it saves.
+fn narrow<const R: usize, const PAIRS: usize>(a: &[f64], b: &[f64], c: &mut [f64], k: usize) {
+    let n = 2 * PAIRS;
+    let mut a_blocks = a.chunks_exact(R * k);
+    let mut c_blocks = c.chunks_exact_mut(R * n);
+    for (a_block, c_block) in a_blocks.by_ref().zip(c_blocks.by_ref()) {
+        rows_block::<R, PAIRS>(a_block, b, c_block, k);
+    }
+    let a_rest = a_blocks.remainder().chunks_exact(k);
+    for (a_row, c_row) in a_rest.zip(c_blocks.into_remainder().chunks_exact_mut(n)) {
+        rows_block::<1, PAIRS>(a_row, b, c_row, k);
+    }
+}
+
+/// R rows of `a` (R x k) times `b` (k x 2·PAIRS), added into R rows of `c`, all in registers.
+#[inline(always)]
+fn rows_block<const R: usize, const PAIRS: usize>(a: &[f64], b: &[f64], c: &mut [f64], k: usize) {
+    let n = 2 * PAIRS;
+    let mut acc = [[F64x2::splat(0.0); PAIRS]; R];
+    for (acc_row, c_row) in acc.iter_mut().zip(c.chunks_exact(n)) {
+        for (sum, pair) in acc_row.iter_mut().zip(c_row.chunks_exact(2)) {
+            *sum = F64x2::load(pair);
+        }
+    }
+    for (p, b_row) in b.chunks_exact(n).enumerate().take(k) {
+        for (r, acc_row) in acc.iter_mut().enumerate() {
+            let s = F64x2::splat(a[r * k + p]);
+            for (sum, pair) in acc_row.iter_mut().zip(b_row.chunks_exact(2)) {
+                *sum = sum.add_product(s, F64x2::load(pair));
+            }
+        }
+    }
+    for (acc_row, c_row) in acc.iter().zip(c.chunks_exact_mut(n)) {
+        for (sum, pair) in acc_row.iter().zip(c_row.chunks_exact_mut(2)) {
+            sum.store(pair);
+        }
+    }
+}
+
+/// `out` = the transpose of `x` (rows x cols), cols x rows.
+fn transpose_into(x: &[f64], rows: usize, cols: usize, out: &mut Vec<f64>) {
+    // Every element is written below, so what the buffer held needs no clearing.
+    out.resize(rows * cols, 0.0);
+    for (r, x_row) in x.chunks_exact(cols).enumerate().take(rows) {
+        for (c, &v) in x_row.iter().enumerate() {
+            out[c * rows + r] = v;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! The batch kernels against the plainest loops that follow the batch rule, bit for bit.
+    use super::*;
+    use crate::rng::{Pcg64, random_f64};
+    use rand_core::SeedableRng;
+
+    /// A rows x cols matrix with about `zero_share` of its entries exactly zero.
+    fn sample(rng: &mut Pcg64, rows: usize, cols: usize, zero_share: f64) -> Vec<f64> {
+        (0..rows * cols)
+            .map(|_| {
+                let keep = random_f64(rng) >= zero_share;
+                let v = random_f64(rng) * 2.0 - 1.0;
+                if keep { v } else { 0.0 }
+            })
+            .collect()
+    }
+
+    /// c += a · b with every product added in index order: the rule, written plainly.
+    fn plain_nn_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
+        for i in 0..m {
+            for j in 0..n {
+                let mut sum = c[i * n + j];
+                for p in 0..k {
+                    sum += a[i * k + p] * b[p * n + j];
+                }
+                c[i * n + j] = sum;
+            }
+        }
+    }
+
+    const SHAPES: [(usize, usize, usize); 12] = [
+        (64, 4, 24),
+        (64, 24, 48),
+        (64, 48, 2),
+        (64, 2, 48),
+        (64, 48, 24),
+        (24, 64, 4),
+        (48, 64, 24),
+        (2, 64, 48),
+        (3, 5, 7),
+        (9, 70, 1),
+        (13, 130, 21),
+        (1, 1, 3),
+    ];
+
+    fn same_bits(x: &[f64], y: &[f64]) -> bool {
+        x.len() == y.len() && x.iter().zip(y).all(|(a, b)| a.to_bits() == b.to_bits())
+    }
+
+    #[test]
+    fn batch_product_follows_the_rule_bit_for_bit() {
+        let mut rng = Pcg64::seed_from_u64(7);
+        for (m, k, n) in SHAPES {
+            for zero_share in [0.0, 0.5, 0.95] {
+                let a = sample(&mut rng, m, k, zero_share);
+                let b = sample(&mut rng, k, n, 0.1);
+                let start = sample(&mut rng, m, n, 0.3);
+                let (mut fast, mut plain) = (start.clone(), start);
+                matmul_nn_acc(&a, &b, &mut fast, m, k, n);
+                plain_nn_acc(&a, &b, &mut plain, m, k, n);
+                assert!(same_bits(&fast, &plain), "{m}x{k}x{n}, zeros {zero_share}");
+            }
+        }
+    }
+
+    #[test]
+    fn transposed_products_follow_the_rule_bit_for_bit() {
+        let mut rng = Pcg64::seed_from_u64(8);
+        let mut scratch = Vec::new();
+        for (m, k, n) in SHAPES {
+            // c = a · bᵀ with b stored n x k.
+            let a = sample(&mut rng, m, k, 0.5);
+            let b = sample(&mut rng, n, k, 0.0);
+            let mut bt = Vec::new();
+            transpose_into(&b, n, k, &mut bt);
+            let (mut fast, mut plain) = (sample(&mut rng, m, n, 0.0), alloc::vec![0.0; m * n]);
+            matmul_nt_transposed(&a, &b, &mut fast, (m, k, n), &mut scratch);
+            plain_nn_acc(&a, &bt, &mut plain, m, k, n);
+            assert!(same_bits(&fast, &plain), "nt {m}x{k}x{n}");
+            // c += aᵀ · b with a stored m x k, b m x n.
+            let b = sample(&mut rng, m, n, 0.5);
+            let mut at = Vec::new();
+            transpose_into(&a, m, k, &mut at);
+            let start = sample(&mut rng, k, n, 0.0);
+            let (mut fast, mut plain) = (start.clone(), start);
+            matmul_tn_acc(&a, &b, &mut fast, (m, k, n), &mut scratch);
+            plain_nn_acc(&at, &b, &mut plain, k, m, n);
+            assert!(same_bits(&fast, &plain), "tn {m}x{k}x{n}");
+        }
+    }
+
+    #[test]
+    fn skipped_zeros_keep_the_sign_of_a_zero_sum() {
+        // +0 start, a -0 multiplier and a negative weight: the sum stays +0, as unskipped.
+        let (a, b) = ([-0.0, 0.0], [-1.0; 2 * 16]);
+        let mut c = [0.0; 16];
+        matmul_nn_acc(&a, &b, &mut c, 1, 2, 16);
+        assert!(c.iter().all(|v| v.to_bits() == 0));
     }
 }

@@ -79,7 +79,7 @@ impl Linear {
 
     /// `x · Wᵀ + b` into `out` without a tape (inference); `x` must have `inputs` columns.
     pub(crate) fn apply(&self, x: &Matrix, out: &mut Matrix, scratch: &mut alloc::vec::Vec<f64>) {
-        out.reset_zeros(x.rows(), self.outputs());
+        out.reshape_for_overwrite(x.rows(), self.outputs());
         super::ops::matmul::forward_nt(x, &self.weight, out, scratch);
         let bias = self.bias.as_slice();
         for r in 0..x.rows() {

@@ -102,6 +102,15 @@ impl Matrix {
         self.data.resize(rows * cols, 0.0);
     }
 
+    /// Makes this a `rows x cols` matrix for a caller that writes every element next: unlike
+    /// [`reset_zeros`](Self::reset_zeros) it does not clear what it keeps, so the elements are
+    /// left over from before (or 0) until written.
+    pub(crate) fn reshape_for_overwrite(&mut self, rows: usize, cols: usize) {
+        self.rows = rows;
+        self.cols = cols;
+        self.data.resize(rows * cols, 0.0);
+    }
+
     /// Makes this a copy of `other`, reusing its allocation when it is big enough.
     pub fn copy_from(&mut self, other: &Matrix) {
         self.rows = other.rows;

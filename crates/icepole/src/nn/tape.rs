@@ -243,7 +243,7 @@ impl Tape {
             return Ok(());
         }
         self.grads[root].as_mut_slice()[0] = 1.0;
-        let (values, need) = (&self.values, &self.needs_grad);
+        let (values, need, scratch) = (&self.values, &self.needs_grad, &mut self.scratch);
         for i in (0..=root).rev() {
             if !need[i] {
                 continue;
@@ -257,7 +257,7 @@ impl Tape {
                         matmul::backward_left(g, &values[b], &mut lower[a]);
                     }
                     if need[b] {
-                        matmul::backward_right(g, &values[a], &mut lower[b]);
+                        matmul::backward_right(g, &values[a], &mut lower[b], scratch);
                     }
                 }
                 Op::MatMulNt { a, b } => {
@@ -265,7 +265,7 @@ impl Tape {
                         matmul::backward_nt_left(g, &values[b], &mut lower[a]);
                     }
                     if need[b] {
-                        matmul::backward_nt_right(g, &values[a], &mut lower[b]);
+                        matmul::backward_nt_right(g, &values[a], &mut lower[b], scratch);
                     }
                 }
                 Op::AddBias { x, bias } => {
@@ -329,7 +329,8 @@ impl Tape {
         }
     }
 
-    /// Claims the next node slot (reusing its buffers) with a zeroed value of `shape`.
+    /// Claims the next node slot (reusing its buffers) with a value of `shape` that the
+    /// operation overwrites whole.
     fn slot(&mut self, op: Op, (rows, cols): (usize, usize), needs_grad: bool) -> usize {
         let i = self.len;
         if i == self.ops.len() {
@@ -341,7 +342,7 @@ impl Tape {
             self.ops[i] = op;
             self.needs_grad[i] = needs_grad;
         }
-        self.values[i].reset_zeros(rows, cols);
+        self.values[i].reshape_for_overwrite(rows, cols);
         self.len += 1;
         i
     }

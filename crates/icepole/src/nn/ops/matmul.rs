@@ -18,9 +18,10 @@ pub(crate) fn shape(a: &Matrix, b: &Matrix) -> Result<(usize, usize), NnError> {
     Ok((a.rows(), b.cols()))
 }
 
-/// C = A·B into `out`, already zeroed at the right shape.
+/// C = A·B into `out`, already at the right shape.
 pub(crate) fn forward(a: &Matrix, b: &Matrix, out: &mut Matrix) {
     let (m, k, n) = (a.rows(), a.cols(), b.cols());
+    out.as_mut_slice().fill(0.0);
     matmul_nn_acc(a.as_slice(), b.as_slice(), out.as_mut_slice(), m, k, n);
 }
 
@@ -37,17 +38,16 @@ pub(crate) fn backward_left(grad: &Matrix, b: &Matrix, grad_a: &mut Matrix) {
     );
 }
 
-/// dB += Aᵀ·dC.
-pub(crate) fn backward_right(grad: &Matrix, a: &Matrix, grad_b: &mut Matrix) {
-    let (m, k, n) = (a.rows(), a.cols(), grad.cols());
-    matmul_tn_acc(
-        a.as_slice(),
-        grad.as_slice(),
-        grad_b.as_mut_slice(),
-        m,
-        k,
-        n,
-    );
+/// dB += Aᵀ·dC; `scratch` holds Aᵀ.
+pub(crate) fn backward_right(
+    grad: &Matrix,
+    a: &Matrix,
+    grad_b: &mut Matrix,
+    scratch: &mut Vec<f64>,
+) {
+    let shape = (a.rows(), a.cols(), grad.cols());
+    let (a, grad) = (a.as_slice(), grad.as_slice());
+    matmul_tn_acc(a, grad, grad_b.as_mut_slice(), shape, scratch);
 }
 
 /// The shape of A·Bᵀ.
@@ -61,7 +61,8 @@ pub(crate) fn shape_nt(a: &Matrix, b: &Matrix) -> Result<(usize, usize), NnError
 /// Batches at least this tall go through a transposed copy of B (see `matmul_nt_transposed`).
 const TRANSPOSE_FROM_ROWS: usize = 8;
 
-/// C = A·Bᵀ into `out`, already at the right shape; `scratch` holds Bᵀ for tall batches.
+/// C = A·Bᵀ into `out` (overwritten), already at the right shape; `scratch` holds Bᵀ for tall
+/// batches.
 pub(crate) fn forward_nt(a: &Matrix, b: &Matrix, out: &mut Matrix, scratch: &mut Vec<f64>) {
     let (m, k, n) = (a.rows(), a.cols(), b.rows());
     if m >= TRANSPOSE_FROM_ROWS {
@@ -90,17 +91,16 @@ pub(crate) fn backward_nt_left(grad: &Matrix, b: &Matrix, grad_a: &mut Matrix) {
     );
 }
 
-/// dB += dCᵀ·A.
-pub(crate) fn backward_nt_right(grad: &Matrix, a: &Matrix, grad_b: &mut Matrix) {
-    let (m, n, k) = (grad.rows(), grad.cols(), a.cols());
-    matmul_tn_acc(
-        grad.as_slice(),
-        a.as_slice(),
-        grad_b.as_mut_slice(),
-        m,
-        n,
-        k,
-    );
+/// dB += dCᵀ·A; `scratch` holds dCᵀ.
+pub(crate) fn backward_nt_right(
+    grad: &Matrix,
+    a: &Matrix,
+    grad_b: &mut Matrix,
+    scratch: &mut Vec<f64>,
+) {
+    let shape = (grad.rows(), grad.cols(), a.cols());
+    let (grad, a) = (grad.as_slice(), a.as_slice());
+    matmul_tn_acc(grad, a, grad_b.as_mut_slice(), shape, scratch);
 }
 
 fn mismatch(op: &'static str, a: &Matrix, b: &Matrix) -> NnError {

@@ -1,15 +1,16 @@
 //! The 4-24-48-2 ReLU MLP against PyTorch 2.15 in float64 (tests/fixtures/mlp_adam_mse.json):
 //! outputs, MSE loss, gradients, and the parameters after each of three Adam steps (lr 0.01).
+//! The same tests run in the browser (`wasm-pack test`), where the kernels compute in wasm
+//! SIMD lanes.
 
 use icepole::nn::{Adam, AdamConfig, Linear, Matrix, Mlp, Tape};
 use serde_json::Value;
 
+#[cfg(target_arch = "wasm32")]
+wasm_bindgen_test::wasm_bindgen_test_configure!(run_in_browser);
+
 fn fixture() -> Value {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/tests/fixtures/mlp_adam_mse.json"
-    );
-    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+    serde_json::from_str(include_str!("fixtures/mlp_adam_mse.json")).unwrap()
 }
 
 /// The fixture's closed-form weights: w[L][i][j] = 0.5 sin(1.3i + 0.7j + L)/√in, b[L][i] = 0.1 cos(0.9i + L).
@@ -44,7 +45,8 @@ fn flatten(v: &Value) -> Vec<f64> {
     }
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn forward_loss_gradients_and_three_adam_steps_match_pytorch() {
     let fx = fixture();
     let sizes: Vec<usize> = fx["sizes"]
@@ -120,7 +122,8 @@ fn forward_loss_gradients_and_three_adam_steps_match_pytorch() {
     assert_eq!(adam.steps(), 3);
 }
 
-#[test]
+#[cfg_attr(not(target_arch = "wasm32"), test)]
+#[cfg_attr(target_arch = "wasm32", wasm_bindgen_test::wasm_bindgen_test)]
 fn the_fixture_is_not_trivially_satisfied() {
     // Guards the test above: a wrong eps placement or bias correction moves the first step's
     // parameters by far more than 1e-9.

@@ -1,6 +1,7 @@
 //! Adam exactly as PyTorch's `torch.optim.Adam` (single-tensor CPU path), and gradient clipping
 //! by global norm as `torch.nn.utils.clip_grad_norm_`.
 
+use super::lanes::F64x2;
 use super::{Matrix, NnError, Tape, Var};
 use alloc::vec::Vec;
 
@@ -139,17 +140,17 @@ struct Coefficients {
 }
 
 impl Coefficients {
-    /// The element updates of one tensor, in a loop the compiler turns into SIMD (the lerp's
-    /// branch is decided once, outside it).
+    /// The element updates of one tensor, two at a time in SIMD lanes (the lerp's branch is
+    /// decided once, outside the loop).
     #[inline]
     fn apply(&self, params: &mut [f64], grads: &[f64], m: &mut [f64], v: &mut [f64]) {
         // torch.lerp(start, end, w): start + w·(end - start) for w < 0.5, else
         // end - (end - start)·(1 - w).
         if self.weight < 0.5 {
-            let w = self.weight;
+            let w = F64x2::splat(self.weight);
             self.elements(params, grads, m, v, |m, g| m + w * (g - m));
         } else {
-            let w = 1.0 - self.weight;
+            let w = F64x2::splat(1.0 - self.weight);
             self.elements(params, grads, m, v, |m, g| g - (g - m) * w);
         }
     }
@@ -161,44 +162,54 @@ impl Coefficients {
         grads: &[f64],
         m: &mut [f64],
         v: &mut [f64],
-        lerp: impl Fn(f64, f64) -> f64,
+        lerp: impl Fn(F64x2, F64x2) -> F64x2,
     ) {
-        let (beta2, eps, step_size) = (self.beta2, self.eps, self.step_size);
-        let it = params.iter_mut().zip(grads).zip(m.iter_mut().zip(v));
-        for ((p, &g), (m, v)) in it {
-            *m = flush_subnormal(lerp(*m, g));
-            *v = flush_subnormal(*v * beta2 + (1.0 - beta2) * g * g);
-            let denom = sqrt(*v) / self.bias_correction2_sqrt + eps;
-            *p += -step_size * (*m / denom);
+        let pairs = params.len() / 2 * 2;
+        for i in (0..pairs).step_by(2) {
+            let range = i..i + 2;
+            let (p, g) = (&mut params[range.clone()], &grads[range.clone()]);
+            self.pair(p, g, &mut m[range.clone()], &mut v[range], &lerp);
+        }
+        if pairs < params.len() {
+            // The odd last element, as lane 0 of a pair padded with zeros.
+            let i = pairs;
+            let (mut p, mut mi, mut vi) = ([params[i], 0.0], [m[i], 0.0], [v[i], 0.0]);
+            self.pair(&mut p, &[grads[i], 0.0], &mut mi, &mut vi, &lerp);
+            (params[i], m[i], v[i]) = (p[0], mi[0], vi[0]);
         }
     }
+
+    /// Two elements: m ← lerp(m, g), v ← β2·v + (1-β2)·g·g (each flushed below the normal
+    /// range), θ ← θ + (-step)·(m / (√v / √(1-β2ᵗ) + eps)), in PyTorch's order of operations.
+    #[inline(always)]
+    fn pair(
+        &self,
+        params: &mut [f64],
+        grads: &[f64],
+        m: &mut [f64],
+        v: &mut [f64],
+        lerp: &impl Fn(F64x2, F64x2) -> F64x2,
+    ) {
+        let g = F64x2::load(grads);
+        let m_new = lerp(F64x2::load(m), g).flush_subnormal();
+        let beta2 = F64x2::splat(self.beta2);
+        let v_new = F64x2::load(v) * beta2 + F64x2::splat(1.0 - self.beta2) * g * g;
+        let v_new = v_new.flush_subnormal();
+        let denom =
+            v_new.sqrt() / F64x2::splat(self.bias_correction2_sqrt) + F64x2::splat(self.eps);
+        let step = F64x2::splat(-self.step_size) * (m_new / denom);
+        (F64x2::load(params) + step).store(params);
+        m_new.store(m);
+        v_new.store(v);
+    }
 }
 
-/// √x, correctly rounded on every path. With std it is the instruction the compiler knows how
-/// to vectorise; libm's version, for no_std, is an opaque single-lane one.
-#[inline(always)]
-fn sqrt(x: f64) -> f64 {
-    #[cfg(feature = "std")]
-    {
-        x.sqrt()
-    }
-    #[cfg(not(feature = "std"))]
-    {
-        libm::sqrt(x)
-    }
-}
-
-/// `x`, or 0 if `x` is subnormal.
-///
-/// A moment of a weight whose gradient stays 0 (a dead ReLU unit) decays geometrically until it
-/// sticks on the smallest subnormals (0.9 times the least subnormal rounds back to it), and from
-/// then on every step pays the processor's slow path for subnormal arithmetic: it made whole
-/// updates ten times slower. Below `f64::MIN_POSITIVE` a moment cannot move a weight by one ulp
-/// of anything but a subnormal weight, so flushing it leaves every result as PyTorch's.
-#[inline]
-fn flush_subnormal(x: f64) -> f64 {
-    if x.abs() < f64::MIN_POSITIVE { 0.0 } else { x }
-}
+// Why moments are flushed: a moment of a weight whose gradient stays 0 (a dead ReLU unit)
+// decays geometrically until it sticks on the smallest subnormals (0.9 times the least
+// subnormal rounds back to it), and from then on every step pays the processor's slow path for
+// subnormal arithmetic: it made whole updates ten times slower. Below `f64::MIN_POSITIVE` a
+// moment cannot move a weight by one ulp of anything but a subnormal weight, so flushing it
+// leaves every result as PyTorch's.
 
 /// Scales the gradients of `params` so that their global 2-norm is at most `max_norm`, as
 /// `torch.nn.utils.clip_grad_norm_` (coefficient max_norm/(norm + 1e-6), capped at 1), and

@@ -92,7 +92,43 @@ pub(crate) fn matmul_nt_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: us
 /// block of columns stays in registers while they are added in. Outputs two or four columns
 /// wide (the Q-values, a 4-input layer's weight gradient) go several rows at a time instead, so
 /// that the additions of different rows overlap rather than wait on each other.
+///
+/// On an x86-64 processor with AVX (checked once, at run time, when `std` is on) the same loops
+/// run compiled for AVX: the same bits, in about two thirds of the time.
 pub(crate) fn matmul_nn_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
+    #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
+    if std::is_x86_feature_detected!("avx") {
+        return avx::matmul_nn_acc(a, b, c, m, k, n);
+    }
+    matmul_nn_acc_blocked::<WIDEST_PAIRS>(a, b, c, m, k, n);
+}
+
+/// The kernels compiled for AVX, for [`matmul_nn_acc`] to call when the processor has it.
+#[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
+mod avx {
+    /// [`super::matmul_nn_acc`] with AVX's sixteen four-lane registers: 48-column blocks.
+    #[allow(unsafe_code)]
+    pub(super) fn matmul_nn_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
+        #[target_feature(enable = "avx")]
+        fn compiled_for_avx(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
+            super::matmul_nn_acc_blocked::<24>(a, b, c, m, k, n);
+        }
+        // SAFETY: only called once `is_x86_feature_detected!("avx")` has said yes.
+        unsafe { compiled_for_avx(a, b, c, m, k, n) }
+    }
+}
+
+/// [`matmul_nn_acc`] with column blocks of up to `WIDEST` pairs. Everything below it is inlined,
+/// so that a caller compiled for AVX gets all of it compiled for AVX.
+#[inline(always)]
+fn matmul_nn_acc_blocked<const WIDEST: usize>(
+    a: &[f64],
+    b: &[f64],
+    c: &mut [f64],
+    m: usize,
+    k: usize,
+    n: usize,
+) {
     let (a, b, c) = (&a[..m * k], &b[..k * n], &mut c[..m * n]);
     if k == 0 || n == 0 {
         return;
@@ -101,8 +137,9 @@ pub(crate) fn matmul_nn_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: us
         2 => narrow::<8, 1>(a, b, c, k),
         4 => narrow::<4, 2>(a, b, c, k),
         _ => {
+            let mut terms = [(0.0, 0); GATHER];
             for (a_row, c_row) in a.chunks_exact(k).zip(c.chunks_exact_mut(n)) {
-                wide_row(a_row, b, c_row);
+                wide_row::<WIDEST>(a_row, b, c_row, &mut terms);
             }
         }
     }
@@ -121,73 +158,76 @@ const WIDEST_PAIRS: usize = 8;
 /// How many multipliers of a row are gathered at a time, in a buffer on the stack.
 const GATHER: usize = 64;
 
-/// `c_row += a_row · b` for one row, skipping zero multipliers.
-fn wide_row(a_row: &[f64], b: &[f64], c_row: &mut [f64]) {
+/// `c_row += a_row · b` for one row, skipping zero multipliers. `terms` is scratch space.
+#[inline(always)]
+fn wide_row<const WIDEST: usize>(
+    a_row: &[f64],
+    b: &[f64],
+    c_row: &mut [f64],
+    terms: &mut [(f64, usize); GATHER],
+) {
     let n = c_row.len();
     for (chunk, a_part) in a_row.chunks(GATHER).enumerate() {
-        // Branch-free gathering: a ReLU's zeros fall at random, which no branch predicts.
-        let mut nonzero = [0u8; GATHER];
+        // Branch-free gathering of (multiplier, offset of its row of b): a ReLU's zeros fall
+        // at random, which no branch predicts.
         let mut len = 0;
         for (q, &s) in a_part.iter().enumerate() {
-            nonzero[len] = q as u8;
+            terms[len] = (s, (chunk * GATHER + q) * n);
             len += usize::from(s != 0.0);
         }
-        let (nonzero, b) = (&nonzero[..len], &b[chunk * GATHER * n..]);
+        let terms = &terms[..len];
         let mut j = 0;
-        while j + 2 * WIDEST_PAIRS <= n {
-            column_block::<WIDEST_PAIRS>(nonzero, a_part, b, j, c_row);
-            j += 2 * WIDEST_PAIRS;
+        while j + 2 * WIDEST <= n {
+            column_block::<WIDEST>(terms, b, j, c_row);
+            j += 2 * WIDEST;
         }
-        if cfg!(target_feature = "avx") && j + 24 <= n {
-            column_block::<12>(nonzero, a_part, b, j, c_row);
+        if WIDEST > 12 && j + 24 <= n {
+            column_block::<12>(terms, b, j, c_row);
             j += 24;
         }
         while j + 16 <= n {
-            column_block::<8>(nonzero, a_part, b, j, c_row);
+            column_block::<8>(terms, b, j, c_row);
             j += 16;
         }
         if j + 8 <= n {
-            column_block::<4>(nonzero, a_part, b, j, c_row);
+            column_block::<4>(terms, b, j, c_row);
             j += 8;
         }
         if j + 4 <= n {
-            column_block::<2>(nonzero, a_part, b, j, c_row);
+            column_block::<2>(terms, b, j, c_row);
             j += 4;
         }
         if j + 2 <= n {
-            column_block::<1>(nonzero, a_part, b, j, c_row);
+            column_block::<1>(terms, b, j, c_row);
             j += 2;
         }
         if j < n {
             let mut sum = c_row[j];
-            for &p in nonzero {
-                sum += a_part[usize::from(p)] * b[usize::from(p) * n + j];
+            for &(s, offset) in terms {
+                sum += s * b[offset + j];
             }
             c_row[j] = sum;
         }
     }
 }
 
-/// Columns `j..j + 2·PAIRS` of one output row: `c[j..] += Σ a[p] · b[p, j..]` over the
-/// `nonzero` p.
+/// Columns `j..j + 2·PAIRS` of one output row: `c[j..] += Σ s · b[p, j..]` over the `terms`
+/// (s, offset of row p).
 #[inline(always)]
 fn column_block<const PAIRS: usize>(
-    nonzero: &[u8],
-    a: &[f64],
+    terms: &[(f64, usize)],
     b: &[f64],
     j: usize,
     c_row: &mut [f64],
 ) {
-    let n = c_row.len();
     let out = &mut c_row[j..j + 2 * PAIRS];
     let mut acc = [F64x2::splat(0.0); PAIRS];
     for (sum, pair) in acc.iter_mut().zip(out.chunks_exact(2)) {
         *sum = F64x2::load(pair);
     }
-    for &p in nonzero {
-        let s = F64x2::splat(a[usize::from(p)]);
-        let start = usize::from(p) * n + j;
-        let row = &b[start..start + 2 * PAIRS];
+    for &(s, offset) in terms {
+        let s = F64x2::splat(s);
+        let row = &b[offset + j..offset + j + 2 * PAIRS];
         for (sum, pair) in acc.iter_mut().zip(row.chunks_exact(2)) {
             *sum = sum.add_product(s, F64x2::load(pair));
         }
@@ -200,6 +240,7 @@ fn column_block<const PAIRS: usize>(
 /// `c += a · b` for an output 2·PAIRS columns wide, R rows at a time (then one at a time for
 /// the rest), without skipping zeros: with so few columns a row's gathering would cost more
 /// than it saves.
+#[inline(always)]
 fn narrow<const R: usize, const PAIRS: usize>(a: &[f64], b: &[f64], c: &mut [f64], k: usize) {
     let n = 2 * PAIRS;
     let mut a_blocks = a.chunks_exact(R * k);
@@ -307,10 +348,16 @@ mod tests {
                 let a = sample(&mut rng, m, k, zero_share);
                 let b = sample(&mut rng, k, n, 0.1);
                 let start = sample(&mut rng, m, n, 0.3);
-                let (mut fast, mut plain) = (start.clone(), start);
+                let (mut fast, mut portable) = (start.clone(), start.clone());
+                let mut plain = start;
                 matmul_nn_acc(&a, &b, &mut fast, m, k, n);
+                matmul_nn_acc_blocked::<8>(&a, &b, &mut portable, m, k, n);
                 plain_nn_acc(&a, &b, &mut plain, m, k, n);
                 assert!(same_bits(&fast, &plain), "{m}x{k}x{n}, zeros {zero_share}");
+                assert!(
+                    same_bits(&portable, &plain),
+                    "{m}x{k}x{n}, zeros {zero_share}"
+                );
             }
         }
     }

@@ -1,12 +1,18 @@
-//! Two `f64` lanes side by side: the unit the batch kernels compute in.
+//! Two `f64` lanes side by side: the unit the batch kernels and Adam compute in.
 //!
 //! In a wasm build with simd128 this is wasm's `f64x2`, written out, because the release build
 //! optimises the bundle for size after link-time optimisation, and that pass never vectorises a
 //! loop on its own. Elsewhere it is a plain pair, which the optimiser turns into SSE2 or AVX
-//! instructions. Either way each lane is rounded exactly as scalar code would round it.
+//! instructions. Either way each lane is rounded exactly as scalar code would round it, and a
+//! product is rounded before it is added (no fused multiply-add).
+
+use core::ops::{Add, Div, Mul, Sub};
 
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
-use core::arch::wasm32::{f64x2_add, f64x2_mul, f64x2_splat, v128, v128_load, v128_store};
+use core::arch::wasm32::{
+    f64x2_abs, f64x2_add, f64x2_div, f64x2_lt, f64x2_mul, f64x2_splat, f64x2_sqrt, f64x2_sub, v128,
+    v128_andnot, v128_load, v128_store,
+};
 
 /// Two lanes of `f64`.
 #[derive(Clone, Copy)]
@@ -14,6 +20,14 @@ pub(crate) struct F64x2(
     #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))] v128,
     #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))] [f64; 2],
 );
+
+impl F64x2 {
+    /// `self + s · x` lane by lane, the product rounded before the sum.
+    #[inline(always)]
+    pub(crate) fn add_product(self, s: Self, x: Self) -> Self {
+        self + s * x
+    }
+}
 
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 impl F64x2 {
@@ -42,10 +56,17 @@ impl F64x2 {
         unsafe { v128_store(pair.as_mut_ptr().cast::<v128>(), self.0) }
     }
 
-    /// `self + s · x` lane by lane, the product rounded before the sum (no fused multiply-add).
+    /// The correctly rounded square root of each lane.
     #[inline(always)]
-    pub(crate) fn add_product(self, s: Self, x: Self) -> Self {
-        Self(f64x2_add(self.0, f64x2_mul(s.0, x.0)))
+    pub(crate) fn sqrt(self) -> Self {
+        Self(f64x2_sqrt(self.0))
+    }
+
+    /// Each lane, or 0 where it is subnormal.
+    #[inline(always)]
+    pub(crate) fn flush_subnormal(self) -> Self {
+        let tiny = f64x2_lt(f64x2_abs(self.0), f64x2_splat(f64::MIN_POSITIVE));
+        Self(v128_andnot(self.0, tiny))
     }
 }
 
@@ -69,9 +90,59 @@ impl F64x2 {
         s[..2].copy_from_slice(&self.0);
     }
 
-    /// `self + s · x` lane by lane, the product rounded before the sum (no fused multiply-add).
+    /// The correctly rounded square root of each lane.
     #[inline(always)]
-    pub(crate) fn add_product(self, s: Self, x: Self) -> Self {
-        Self([self.0[0] + s.0[0] * x.0[0], self.0[1] + s.0[1] * x.0[1]])
+    pub(crate) fn sqrt(self) -> Self {
+        Self(self.0.map(sqrt))
+    }
+
+    /// Each lane, or 0 where it is subnormal.
+    #[inline(always)]
+    pub(crate) fn flush_subnormal(self) -> Self {
+        Self(
+            self.0
+                .map(|x| if x.abs() < f64::MIN_POSITIVE { 0.0 } else { x }),
+        )
     }
 }
+
+/// √x. With std it is the instruction the compiler knows how to vectorise; libm's version, for
+/// no_std, is an opaque single-lane one. Both are correctly rounded, so the results agree.
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+#[inline(always)]
+fn sqrt(x: f64) -> f64 {
+    #[cfg(feature = "std")]
+    {
+        x.sqrt()
+    }
+    #[cfg(not(feature = "std"))]
+    {
+        libm::sqrt(x)
+    }
+}
+
+/// Lane-by-lane arithmetic, each lane rounded as the scalar operation rounds.
+macro_rules! lanewise {
+    ($trait:ident, $method:ident, $wasm:ident, $op:tt) => {
+        impl $trait for F64x2 {
+            type Output = Self;
+
+            #[inline(always)]
+            fn $method(self, rhs: Self) -> Self {
+                #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+                {
+                    Self($wasm(self.0, rhs.0))
+                }
+                #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+                {
+                    Self([self.0[0] $op rhs.0[0], self.0[1] $op rhs.0[1]])
+                }
+            }
+        }
+    };
+}
+
+lanewise!(Add, add, f64x2_add, +);
+lanewise!(Sub, sub, f64x2_sub, -);
+lanewise!(Mul, mul, f64x2_mul, *);
+lanewise!(Div, div, f64x2_div, /);

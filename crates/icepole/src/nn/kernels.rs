@@ -63,16 +63,41 @@ pub(crate) fn matmul_nt_transposed(
 }
 
 /// `c += aᵀ · b`, with `a` m x k, `b` m x n and `c` k x n (a weight gradient `dYᵀ · X`), by the
-/// batch rule, through a transposed copy of `a` in `scratch`.
-pub(crate) fn matmul_tn_acc(
+/// batch rule. Row p of `c` gathers the nonzero entries of column p of `a` where they lie, so
+/// `a` needs no transposed copy.
+pub(crate) fn matmul_tn_acc(a: &[f64], b: &[f64], c: &mut [f64], (m, k, n): (usize, usize, usize)) {
+    #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
+    if std::is_x86_feature_detected!("avx") {
+        return avx::matmul_tn_acc(a, b, c, (m, k, n));
+    }
+    matmul_tn_acc_blocked::<WIDEST_PAIRS>(a, b, c, (m, k, n));
+}
+
+/// [`matmul_tn_acc`] with column blocks of up to `WIDEST` pairs, all inlined (as
+/// [`matmul_nn_acc_blocked`]).
+#[inline(always)]
+fn matmul_tn_acc_blocked<const WIDEST: usize>(
     a: &[f64],
     b: &[f64],
     c: &mut [f64],
     (m, k, n): (usize, usize, usize),
-    scratch: &mut Vec<f64>,
 ) {
-    transpose_into(a, m, k, scratch);
-    matmul_nn_acc(scratch, b, c, k, m, n);
+    let (a, b, c) = (&a[..m * k], &b[..m * n], &mut c[..k * n]);
+    if m == 0 || n == 0 {
+        return;
+    }
+    let mut terms = [(0.0, 0); GATHER];
+    for (p, c_row) in c.chunks_exact_mut(n).enumerate() {
+        for (chunk, a_rows) in a.chunks(GATHER * k).enumerate() {
+            let mut len = 0;
+            for (q, a_row) in a_rows.chunks_exact(k).enumerate() {
+                let s = a_row[p];
+                terms[len] = (s, (chunk * GATHER + q) * n);
+                len += usize::from(s != 0.0);
+            }
+            accumulate_row::<WIDEST>(&terms[..len], b, c_row);
+        }
+    }
 }
 
 /// `c += a · bᵀ`, with `a` m x k, `b` n x k and `c` m x n, one dot product per element.
@@ -115,6 +140,17 @@ mod avx {
         }
         // SAFETY: only called once `is_x86_feature_detected!("avx")` has said yes.
         unsafe { compiled_for_avx(a, b, c, m, k, n) }
+    }
+
+    /// [`super::matmul_tn_acc`] with AVX's registers, as above.
+    #[allow(unsafe_code)]
+    pub(super) fn matmul_tn_acc(a: &[f64], b: &[f64], c: &mut [f64], shape: (usize, usize, usize)) {
+        #[target_feature(enable = "avx")]
+        fn compiled_for_avx(a: &[f64], b: &[f64], c: &mut [f64], shape: (usize, usize, usize)) {
+            super::matmul_tn_acc_blocked::<24>(a, b, c, shape);
+        }
+        // SAFETY: only called once `is_x86_feature_detected!("avx")` has said yes.
+        unsafe { compiled_for_avx(a, b, c, shape) }
     }
 }
 
@@ -175,39 +211,46 @@ fn wide_row<const WIDEST: usize>(
             terms[len] = (s, (chunk * GATHER + q) * n);
             len += usize::from(s != 0.0);
         }
-        let terms = &terms[..len];
-        let mut j = 0;
-        while j + 2 * WIDEST <= n {
-            column_block::<WIDEST>(terms, b, j, c_row);
-            j += 2 * WIDEST;
+        accumulate_row::<WIDEST>(&terms[..len], b, c_row);
+    }
+}
+
+/// `c_row += Σ s · b[p, ..]` over `terms` = (s, offset of row p in `b`), block by block of
+/// columns: the widest blocks that fit first, then narrower ones for what is left.
+#[inline(always)]
+fn accumulate_row<const WIDEST: usize>(terms: &[(f64, usize)], b: &[f64], c_row: &mut [f64]) {
+    let n = c_row.len();
+    let mut j = 0;
+    while j + 2 * WIDEST <= n {
+        column_block::<WIDEST>(terms, b, j, c_row);
+        j += 2 * WIDEST;
+    }
+    if WIDEST > 12 && j + 24 <= n {
+        column_block::<12>(terms, b, j, c_row);
+        j += 24;
+    }
+    while j + 16 <= n {
+        column_block::<8>(terms, b, j, c_row);
+        j += 16;
+    }
+    if j + 8 <= n {
+        column_block::<4>(terms, b, j, c_row);
+        j += 8;
+    }
+    if j + 4 <= n {
+        column_block::<2>(terms, b, j, c_row);
+        j += 4;
+    }
+    if j + 2 <= n {
+        column_block::<1>(terms, b, j, c_row);
+        j += 2;
+    }
+    if j < n {
+        let mut sum = c_row[j];
+        for &(s, offset) in terms {
+            sum += s * b[offset + j];
         }
-        if WIDEST > 12 && j + 24 <= n {
-            column_block::<12>(terms, b, j, c_row);
-            j += 24;
-        }
-        while j + 16 <= n {
-            column_block::<8>(terms, b, j, c_row);
-            j += 16;
-        }
-        if j + 8 <= n {
-            column_block::<4>(terms, b, j, c_row);
-            j += 8;
-        }
-        if j + 4 <= n {
-            column_block::<2>(terms, b, j, c_row);
-            j += 4;
-        }
-        if j + 2 <= n {
-            column_block::<1>(terms, b, j, c_row);
-            j += 2;
-        }
-        if j < n {
-            let mut sum = c_row[j];
-            for &(s, offset) in terms {
-                sum += s * b[offset + j];
-            }
-            c_row[j] = sum;
-        }
+        c_row[j] = sum;
     }
 }
 
@@ -381,10 +424,13 @@ mod tests {
             let mut at = Vec::new();
             transpose_into(&a, m, k, &mut at);
             let start = sample(&mut rng, k, n, 0.0);
-            let (mut fast, mut plain) = (start.clone(), start);
-            matmul_tn_acc(&a, &b, &mut fast, (m, k, n), &mut scratch);
+            let (mut fast, mut portable) = (start.clone(), start.clone());
+            let mut plain = start;
+            matmul_tn_acc(&a, &b, &mut fast, (m, k, n));
+            matmul_tn_acc_blocked::<8>(&a, &b, &mut portable, (m, k, n));
             plain_nn_acc(&at, &b, &mut plain, k, m, n);
             assert!(same_bits(&fast, &plain), "tn {m}x{k}x{n}");
+            assert!(same_bits(&portable, &plain), "tn portable {m}x{k}x{n}");
         }
     }
 

@@ -243,7 +243,7 @@ impl Tape {
             return Ok(());
         }
         self.grads[root].as_mut_slice()[0] = 1.0;
-        let (values, need, scratch) = (&self.values, &self.needs_grad, &mut self.scratch);
+        let (values, need) = (&self.values, &self.needs_grad);
         for i in (0..=root).rev() {
             if !need[i] {
                 continue;
@@ -257,7 +257,7 @@ impl Tape {
                         matmul::backward_left(g, &values[b], &mut lower[a]);
                     }
                     if need[b] {
-                        matmul::backward_right(g, &values[a], &mut lower[b], scratch);
+                        matmul::backward_right(g, &values[a], &mut lower[b]);
                     }
                 }
                 Op::MatMulNt { a, b } => {
@@ -265,7 +265,7 @@ impl Tape {
                         matmul::backward_nt_left(g, &values[b], &mut lower[a]);
                     }
                     if need[b] {
-                        matmul::backward_nt_right(g, &values[a], &mut lower[b], scratch);
+                        matmul::backward_nt_right(g, &values[a], &mut lower[b]);
                     }
                 }
                 Op::AddBias { x, bias } => {

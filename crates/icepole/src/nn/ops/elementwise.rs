@@ -56,8 +56,8 @@ pub(crate) fn relu_backward(x: &Matrix, grad: &Matrix, grad_x: &mut Matrix) {
         .zip(grad.as_slice())
         .zip(x.as_slice());
     for ((gx, g), &xi) in it {
-        if xi > 0.0 || xi.is_nan() {
-            *gx += g;
-        }
+        // Adding 0 rather than branching: a ReLU's signs are a coin toss no branch predictor
+        // guesses, and a gradient (a sum that starts at +0) is unchanged by adding +0.
+        *gx += if xi > 0.0 || xi.is_nan() { *g } else { 0.0 };
     }
 }

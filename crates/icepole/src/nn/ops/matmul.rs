@@ -38,16 +38,10 @@ pub(crate) fn backward_left(grad: &Matrix, b: &Matrix, grad_a: &mut Matrix) {
     );
 }
 
-/// dB += Aᵀ·dC; `scratch` holds Aᵀ.
-pub(crate) fn backward_right(
-    grad: &Matrix,
-    a: &Matrix,
-    grad_b: &mut Matrix,
-    scratch: &mut Vec<f64>,
-) {
+/// dB += Aᵀ·dC.
+pub(crate) fn backward_right(grad: &Matrix, a: &Matrix, grad_b: &mut Matrix) {
     let shape = (a.rows(), a.cols(), grad.cols());
-    let (a, grad) = (a.as_slice(), grad.as_slice());
-    matmul_tn_acc(a, grad, grad_b.as_mut_slice(), shape, scratch);
+    matmul_tn_acc(a.as_slice(), grad.as_slice(), grad_b.as_mut_slice(), shape);
 }
 
 /// The shape of A·Bᵀ.
@@ -91,16 +85,10 @@ pub(crate) fn backward_nt_left(grad: &Matrix, b: &Matrix, grad_a: &mut Matrix) {
     );
 }
 
-/// dB += dCᵀ·A; `scratch` holds dCᵀ.
-pub(crate) fn backward_nt_right(
-    grad: &Matrix,
-    a: &Matrix,
-    grad_b: &mut Matrix,
-    scratch: &mut Vec<f64>,
-) {
+/// dB += dCᵀ·A.
+pub(crate) fn backward_nt_right(grad: &Matrix, a: &Matrix, grad_b: &mut Matrix) {
     let shape = (grad.rows(), grad.cols(), a.cols());
-    let (grad, a) = (grad.as_slice(), a.as_slice());
-    matmul_tn_acc(grad, a, grad_b.as_mut_slice(), shape, scratch);
+    matmul_tn_acc(grad.as_slice(), a.as_slice(), grad_b.as_mut_slice(), shape);
 }
 
 fn mismatch(op: &'static str, a: &Matrix, b: &Matrix) -> NnError {

@@ -65,17 +65,23 @@ fn one_batch64_update_in_wasm() {
         value
     };
     let first: f64 = (0..16).map(|_| update()).sum();
-    for _ in 0..200 {
+    // Warm up past V8's tier-up to optimised code, as criterion warms up natively.
+    for _ in 0..3000 {
         update();
     }
-    let n = 2000;
-    let start = now();
-    for _ in 0..n {
-        update();
-    }
-    let per_update_us = (now() - start) * 1000.0 / f64::from(n);
+    let n = 1000;
+    let rounds: Vec<f64> = (0..7)
+        .map(|_| {
+            let start = now();
+            for _ in 0..n {
+                update();
+            }
+            (now() - start) * 1000.0 / f64::from(n)
+        })
+        .collect();
+    let (best, median) = best_and_median(rounds);
     console_log!(
-        "wasm: one batch-64 update (4-24-48-2, Huber, Adam): {per_update_us:.1} us ({n} updates)"
+        "wasm: one batch-64 update (4-24-48-2, Huber, Adam): median {median:.1} us, best {best:.1} us (7 rounds of {n})"
     );
     let last: f64 = (0..16).map(|_| update()).sum();
     assert!(
@@ -88,14 +94,25 @@ fn one_batch64_update_in_wasm() {
 fn one_improved_recipe_training_step_in_wasm() {
     let mut trainer = DqnTrainer::new(DqnConfig::improved(), Pcg64::seed_from_u64(0)).unwrap();
     // Past the 1,000-step warm-up, every step makes one update.
-    trainer.advance(1_200).unwrap();
-    let n = 2000;
-    let start = now();
-    let taken = trainer.advance(n).unwrap();
-    let per_step_us = (now() - start) * 1000.0 / taken as f64;
+    trainer.advance(3_000).unwrap();
+    let n = 1000;
+    let rounds: Vec<f64> = (0..5)
+        .map(|_| {
+            let start = now();
+            let taken = trainer.advance(n).unwrap();
+            assert_eq!(taken, n);
+            (now() - start) * 1000.0 / taken as f64
+        })
+        .collect();
+    let (best, median) = best_and_median(rounds);
     console_log!(
-        "wasm: one improved-recipe step (env step + action + one update): {per_step_us:.1} us"
+        "wasm: one improved-recipe step (env step + action + one update): median {median:.1} us, best {best:.1} us"
     );
-    assert_eq!(taken, n);
     assert!(trainer.latest_loss().is_some_and(f64::is_finite));
+}
+
+/// The smallest and the median of some timings.
+fn best_and_median(mut rounds: Vec<f64>) -> (f64, f64) {
+    rounds.sort_by(f64::total_cmp);
+    (rounds[0], rounds[rounds.len() / 2])
 }

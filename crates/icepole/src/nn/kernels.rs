@@ -1,11 +1,11 @@
 //! The inner loops: matrix products on raw row-major slices.
 //!
-//! The batch products (`matmul_nn_acc` and the two built on it) fix one rule: every output
-//! element is its starting value plus its products added one at a time in index order, each
-//! product rounded before it is added (Rust never fuses a multiply and an add on its own). The
-//! loops are free to block rows and columns however runs fastest, because the rule fixes every
-//! bit of the result: the SIMD width of the machine (SSE2, AVX, wasm's simd128) cannot change
-//! it, so a seed trains the same network natively and in the browser.
+//! The batch products (`matmul_nn_acc`, `matmul_tn_acc`, `matmul_nt_transposed`) fix one rule:
+//! every output element is its starting value plus its products added one at a time in index
+//! order, each product rounded before it is added (Rust never fuses a multiply and an add on
+//! its own). The loops are free to block rows and columns however runs fastest, because the
+//! rule fixes every bit of the result: the SIMD width of the machine (SSE2, AVX, wasm's
+//! simd128) cannot change it, so a seed trains the same network natively and in the browser.
 //!
 //! Zero multipliers are skipped where that pays (after a ReLU about half of them are zero).
 //! Skipping changes no result: a sum that starts at +0 can never become -0, so adding a ±0
@@ -119,7 +119,7 @@ pub(crate) fn matmul_nt_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: us
 /// that the additions of different rows overlap rather than wait on each other.
 ///
 /// On an x86-64 processor with AVX (checked once, at run time, when `std` is on) the same loops
-/// run compiled for AVX: the same bits, in about two thirds of the time.
+/// run compiled for AVX: the same bits, in about four fifths of the time.
 pub(crate) fn matmul_nn_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
     #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
     if std::is_x86_feature_detected!("avx") {

@@ -5,7 +5,7 @@ use std::io::Write;
 use std::num::{NonZeroU64, NonZeroUsize};
 
 use clap::{Args, Subcommand, ValueEnum};
-use icepole::agents::dqn::{DqnConfig, DqnTrainer};
+use icepole::agents::dqn::{DqnConfig, DqnTrainer, PythonFloat};
 use icepole::env::Environment;
 use icepole::env::cart_pole::{CartPole, Push};
 use icepole::env::time_limit::TimeLimit;
@@ -192,7 +192,7 @@ fn random(args: RandomArgs) -> Result<(), CliError> {
             args.episodes,
             args.seed,
             env_steps,
-            python_float(mean_length)
+            PythonFloat(mean_length)
         )?;
     }
     out.flush()?;
@@ -223,12 +223,7 @@ fn dqn(args: DqnArgs) -> Result<(), CliError> {
             if !args.json {
                 // The lesson prints as it trains.
                 for p in &trainer.progress()[printed..] {
-                    writeln!(
-                        out,
-                        "[Episode {}] - Mean survival time over last 100 episodes was {} ticks.",
-                        p.episode,
-                        python_float(p.mean)
-                    )?;
+                    writeln!(out, "{p}")?;
                 }
                 printed = trainer.progress().len();
                 out.flush()?;
@@ -270,28 +265,9 @@ fn dqn(args: DqnArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// A float as Python's `str` prints it: the shortest text that reads back exactly, with `.0`
-/// for whole numbers (`33.0`, `22.06`).
-fn python_float(x: f64) -> String {
-    let text = format!("{x}");
-    if x.is_finite() && !text.contains(['.', 'e']) {
-        format!("{text}.0")
-    } else {
-        text
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn floats_print_as_python_does() {
-        assert_eq!(python_float(33.0), "33.0");
-        assert_eq!(python_float(22.06), "22.06");
-        assert_eq!(python_float(100.47), "100.47");
-        assert_eq!(python_float(0.1 + 0.2), "0.30000000000000004");
-    }
 
     #[test]
     fn states_and_actions_are_checked() {

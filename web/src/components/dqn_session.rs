@@ -91,16 +91,6 @@ pub fn config_for(recipe: Recipe, overrides: &Overrides) -> DqnConfig {
     c
 }
 
-/// The lesson's way of printing a mean: Python's float repr, so 33.0 keeps its ".0".
-fn python_float(x: f64) -> String {
-    let text = format!("{x}");
-    if x.is_finite() && !text.contains(['.', 'e']) {
-        format!("{text}.0")
-    } else {
-        text
-    }
-}
-
 /// A DQN run with everything the page draws.
 pub struct DqnSession {
     trainer: DqnTrainer<Pcg64>,
@@ -308,13 +298,7 @@ impl DqnSession {
             .trainer
             .progress()
             .iter()
-            .map(|p| {
-                format!(
-                    "[Episode {}] - Mean survival time over last 100 episodes was {} ticks.",
-                    p.episode,
-                    python_float(p.mean)
-                )
-            })
+            .map(ToString::to_string)
             .collect();
         if let Some(after) = self.trainer.solved_after() {
             let window = self.trainer.config().solve_window;
@@ -372,6 +356,7 @@ impl DqnSession {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use icepole::agents::dqn::PythonFloat;
 
     #[test]
     fn overrides_reach_the_config_and_the_core_rejects_what_it_cannot_run() {
@@ -457,6 +442,7 @@ mod tests {
 
     #[test]
     fn log_lines_print_means_as_python_does() {
+        let python_float = |x: f64| PythonFloat(x).to_string();
         assert_eq!(python_float(33.0), "33.0");
         assert_eq!(python_float(22.06), "22.06");
     }

@@ -18,14 +18,16 @@
 
 mod config;
 mod learn;
+mod progress;
 mod replay;
 mod trainer;
 
 pub use config::{
     DqnConfig, EpsilonSchedule, LossKind, LossScope, Sampling, TargetNetwork, TrainSchedule,
 };
+pub use progress::{Progress, PythonFloat};
 pub use replay::{ReplayBuffer, Transition};
-pub use trainer::{DqnOutcome, DqnTrainer, Progress};
+pub use trainer::{DqnOutcome, DqnTrainer};
 
 use crate::nn::NnError;
 use core::fmt;

@@ -3,6 +3,7 @@
 use super::DqnError;
 use super::config::{DqnConfig, EpsilonSchedule, TargetNetwork, TrainSchedule};
 use super::learn::{Learner, argmax};
+use super::progress::Progress;
 use super::replay::{ReplayBuffer, Transition};
 use crate::env::Environment;
 use crate::env::cart_pole::{CartPole, CartPoleConfig, Push};
@@ -13,15 +14,6 @@ use alloc::collections::VecDeque;
 use alloc::vec::Vec;
 use core::num::NonZeroU64;
 use rand_core::Rng;
-
-/// A progress line of the lesson: the trailing mean after episode `episode` (every 100th).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Progress {
-    /// The episode index (0, 100, 200, ...).
-    pub episode: usize,
-    /// The mean length of the last (up to) 100 episodes.
-    pub mean: f64,
-}
 
 /// How a finished run ended.
 #[derive(Debug, Clone, PartialEq)]

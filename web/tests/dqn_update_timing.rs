@@ -1,70 +1,33 @@
 //! How long one DQN update takes in the browser, to set beside the native criterion figure
 //! `nn/update_batch64_reused_tape` (crates/icepole/benches/nn.rs): the same update on the same
-//! batches (batch 64, 4-24-48-2, Huber on the taken action, Adam), timed with `performance.now()` and printed.
+//! batches, from the file both include (batch 64, 4-24-48-2, Huber on the taken action, Adam),
+//! timed with `performance.now()` and printed.
 //! Run with `--release` for figures that mean anything:
 //! `wasm-pack test --headless --chrome --release web --test dqn_update_timing`.
 //! It checks that the updates learn (the loss falls); it does not fail on time.
 #![cfg(target_arch = "wasm32")]
 
 use icepole::agents::dqn::{DqnConfig, DqnTrainer};
-use icepole::nn::{Adam, AdamConfig, Matrix, Mlp, Tape, Var};
-use icepole::rng::{Pcg64, random_f64};
+use icepole::rng::Pcg64;
 use rand_core::SeedableRng;
 use wasm_bindgen_test::{console_log, wasm_bindgen_test, wasm_bindgen_test_configure};
 
 wasm_bindgen_test_configure!(run_in_browser);
 
-const BATCH: usize = 64;
+#[path = "../../crates/icepole/benches/common/update_workload.rs"]
+mod update_workload;
+
+use update_workload::{BATCHES, UpdateWorkload};
 
 fn now() -> f64 {
     web_sys::window().unwrap().performance().unwrap().now()
 }
 
-/// One batch of states, regression targets and actions.
-struct Batch {
-    x: Matrix,
-    target: Matrix,
-    actions: Vec<usize>,
-}
-
-/// The native benchmark's 16 batches, drawn the same way from the same seed: random states
-/// and moving targets, as in DQN, so that the gradients stay the size they have in training.
-fn batches(rng: &mut Pcg64) -> Vec<Batch> {
-    let mut uniform = |scale: f64| (random_f64(rng) * 2.0 - 1.0) * scale;
-    (0..16)
-        .map(|_| Batch {
-            x: Matrix::from_fn(BATCH, 4, |_, _| uniform(2.0)),
-            target: Matrix::from_fn(BATCH, 1, |_, _| uniform(10.0)),
-            actions: (0..BATCH)
-                .map(|_| usize::from(uniform(1.0) > 0.0))
-                .collect(),
-        })
-        .collect()
-}
-
 #[wasm_bindgen_test]
 fn one_batch64_update_in_wasm() {
-    let mut rng = Pcg64::seed_from_u64(0);
-    let mut net = Mlp::new(&[4, 24, 48, 2], &mut rng).unwrap();
-    let mut adam = Adam::new(AdamConfig::with_lr(1e-3)).unwrap();
-    let batches = batches(&mut rng);
-    let mut next = 0;
-    let (mut tape, mut params) = (Tape::new(), Vec::<Var>::new());
-    let mut update = || {
-        let batch = &batches[next];
-        next = (next + 1) % batches.len();
-        tape.clear();
-        let xv = tape.constant(&batch.x);
-        let q = net.record(&mut tape, xv, &mut params).unwrap();
-        let q_a = tape.gather(q, &batch.actions).unwrap();
-        let y = tape.constant(&batch.target);
-        let loss = tape.huber(q_a, y, 1.0).unwrap();
-        let value = tape.value(loss).as_slice()[0];
-        tape.backward(loss).unwrap();
-        net.adam_step(&mut adam, &tape, &params).unwrap();
-        value
-    };
-    let first: f64 = (0..16).map(|_| update()).sum();
+    let mut workload = UpdateWorkload::new();
+    let mut update = || workload.update();
+    let first: f64 = (0..BATCHES).map(|_| update()).sum();
     // Warm up past V8's tier-up to optimised code, as criterion warms up natively.
     for _ in 0..3000 {
         update();
@@ -83,7 +46,7 @@ fn one_batch64_update_in_wasm() {
     console_log!(
         "wasm: one batch-64 update (4-24-48-2, Huber, Adam): median {median:.1} us, best {best:.1} us (7 rounds of {n})"
     );
-    let last: f64 = (0..16).map(|_| update()).sum();
+    let last: f64 = (0..BATCHES).map(|_| update()).sum();
     assert!(
         last.is_finite() && last < first,
         "the updates should lower the loss over the 16 batches: {first} -> {last}"

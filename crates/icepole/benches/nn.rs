@@ -4,81 +4,23 @@
 //! `cargo bench -p icepole --bench nn -- --measurement-time 3`
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use icepole::nn::{Adam, AdamConfig, Matrix, Mlp, Tape, Var};
-use icepole::rng::{Pcg64, random_f64};
-use rand_core::SeedableRng;
+use icepole::nn::{Matrix, Tape};
 use std::hint::black_box;
 
-const BATCH: usize = 64;
-/// Distinct batches the update cycles through.
-const BATCHES: usize = 16;
+#[path = "common/update_workload.rs"]
+mod update_workload;
 
-struct Setup {
-    net: Mlp,
-    adam: Adam,
-    batches: Vec<Batch>,
-    next: usize,
-}
-
-/// One batch of states, regression targets and actions.
-struct Batch {
-    x: Matrix,
-    target: Matrix,
-    actions: Vec<usize>,
-}
-
-/// Random states and targets, as in DQN: targets that keep moving, so the gradients stay the
-/// size they have in training. (Fitting one fixed batch for millions of steps instead drives
-/// them towards subnormal numbers, a case training never reaches.)
-fn setup() -> Setup {
-    let mut rng = Pcg64::seed_from_u64(0);
-    let net = Mlp::new(&[4, 24, 48, 2], &mut rng).unwrap();
-    let mut uniform = |scale: f64| (random_f64(&mut rng) * 2.0 - 1.0) * scale;
-    let batches = (0..BATCHES)
-        .map(|_| Batch {
-            x: Matrix::from_fn(BATCH, 4, |_, _| uniform(2.0)),
-            target: Matrix::from_fn(BATCH, 1, |_, _| uniform(10.0)),
-            actions: (0..BATCH)
-                .map(|_| usize::from(uniform(1.0) > 0.0))
-                .collect(),
-        })
-        .collect();
-    Setup {
-        net,
-        adam: Adam::new(AdamConfig::with_lr(1e-3)).unwrap(),
-        batches,
-        next: 0,
-    }
-}
-
-fn update(s: &mut Setup, tape: &mut Tape, params: &mut Vec<Var>) {
-    let batch = &s.batches[s.next];
-    s.next = (s.next + 1) % BATCHES;
-    tape.clear();
-    let x = tape.constant(&batch.x);
-    let q = s.net.record(tape, x, params).unwrap();
-    let q_a = tape.gather(q, &batch.actions).unwrap();
-    let y = tape.constant(&batch.target);
-    let loss = tape.huber(q_a, y, 1.0).unwrap();
-    tape.backward(loss).unwrap();
-    s.net.adam_step(&mut s.adam, tape, params).unwrap();
-}
+use update_workload::{BATCH, UpdateWorkload};
 
 fn bench_update(c: &mut Criterion) {
-    let mut s = setup();
-    let (mut tape, mut params) = (Tape::new(), Vec::new());
-    c.bench_function("nn/update_batch64_reused_tape", |b| {
-        b.iter(|| update(&mut s, &mut tape, &mut params))
-    });
+    let mut s = UpdateWorkload::new();
+    c.bench_function("nn/update_batch64_reused_tape", |b| b.iter(|| s.update()));
     // Alternative: a fresh tape (and fresh buffers) for every update.
-    let mut s = setup();
+    let mut s = UpdateWorkload::new();
     c.bench_function("nn/update_batch64_fresh_tape", |b| {
-        b.iter(|| {
-            let (mut tape, mut params) = (Tape::new(), Vec::new());
-            update(&mut s, &mut tape, &mut params)
-        })
+        b.iter(|| s.update_on(&mut Tape::new(), &mut Vec::new()))
     });
-    let s = setup();
+    let s = UpdateWorkload::new();
     let mut buffers = icepole::nn::Activations::default();
     let one = Matrix::from_fn(1, 4, |_, c| c as f64 * 0.01);
     c.bench_function("nn/predict_one_state", |b| {

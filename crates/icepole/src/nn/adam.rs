@@ -181,6 +181,13 @@ impl Coefficients {
 
     /// Two elements: m ← lerp(m, g), v ← β2·v + (1-β2)·g·g (each flushed below the normal
     /// range), θ ← θ + (-step)·(m / (√v / √(1-β2ᵗ) + eps)), in PyTorch's order of operations.
+    ///
+    /// Why flush: a moment of a weight whose gradient stays 0 (a dead ReLU unit) decays until
+    /// it sticks on the smallest subnormals (0.9 times the least subnormal rounds back to it),
+    /// and from then on every step pays the processor's slow path for subnormal arithmetic: it
+    /// made whole updates ten times slower. Below `f64::MIN_POSITIVE` a moment cannot move a
+    /// weight by one ulp of anything but a subnormal weight, so flushing leaves every result as
+    /// PyTorch's.
     #[inline(always)]
     fn pair(
         &self,
@@ -203,13 +210,6 @@ impl Coefficients {
         v_new.store(v);
     }
 }
-
-// Why moments are flushed: a moment of a weight whose gradient stays 0 (a dead ReLU unit)
-// decays geometrically until it sticks on the smallest subnormals (0.9 times the least
-// subnormal rounds back to it), and from then on every step pays the processor's slow path for
-// subnormal arithmetic: it made whole updates ten times slower. Below `f64::MIN_POSITIVE` a
-// moment cannot move a weight by one ulp of anything but a subnormal weight, so flushing it
-// leaves every result as PyTorch's.
 
 /// Scales the gradients of `params` so that their global 2-norm is at most `max_norm`, as
 /// `torch.nn.utils.clip_grad_norm_` (coefficient max_norm/(norm + 1e-6), capped at 1), and

@@ -44,7 +44,7 @@ pub(crate) fn add_bias_backward_bias(grad: &Matrix, grad_bias: &mut Matrix) {
 /// y = max(x, 0); NaN stays NaN, as in PyTorch, so divergence cannot hide behind a ReLU.
 pub(crate) fn relu_forward(x: &Matrix, out: &mut Matrix) {
     for (o, &xi) in out.as_mut_slice().iter_mut().zip(x.as_slice()) {
-        *o = if xi <= 0.0 { 0.0 } else { xi };
+        *o = keep_where(xi, passes_relu(xi));
     }
 }
 
@@ -56,8 +56,23 @@ pub(crate) fn relu_backward(x: &Matrix, grad: &Matrix, grad_x: &mut Matrix) {
         .zip(grad.as_slice())
         .zip(x.as_slice());
     for ((gx, g), &xi) in it {
-        // Adding 0 rather than branching: a ReLU's signs are a coin toss no branch predictor
-        // guesses, and a gradient (a sum that starts at +0) is unchanged by adding +0.
-        *gx += if xi > 0.0 || xi.is_nan() { *g } else { 0.0 };
+        // Adding +0 where the gradient stops: a gradient (a sum that starts at +0) is unchanged
+        // by it.
+        *gx += keep_where(*g, passes_relu(xi));
     }
+}
+
+/// Whether a ReLU lets `x` (and its gradient) through: above 0, or NaN. (`|`, not `||`, which
+/// would branch.)
+#[inline(always)]
+fn passes_relu(x: f64) -> bool {
+    (x > 0.0) | x.is_nan()
+}
+
+/// `x` where `keep`, else +0, by masking bits: a ReLU's signs are a coin toss that no branch
+/// predictor guesses, and the compiler turns an `if` here into exactly such a branch (measured:
+/// a quarter of an update's time went on mispredicted ReLU branches).
+#[inline(always)]
+fn keep_where(x: f64, keep: bool) -> f64 {
+    f64::from_bits(x.to_bits() & u64::from(keep).wrapping_neg())
 }

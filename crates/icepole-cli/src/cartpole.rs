@@ -5,7 +5,7 @@ use std::io::Write;
 use std::num::{NonZeroU64, NonZeroUsize};
 
 use clap::{Args, Subcommand, ValueEnum};
-use icepole::agents::dqn::{DqnConfig, DqnTrainer, PythonFloat};
+use icepole::agents::dqn::{DqnConfig, DqnOutcome, DqnTrainer, PythonFloat};
 use icepole::env::Environment;
 use icepole::env::cart_pole::{CartPole, Push};
 use icepole::env::time_limit::TimeLimit;
@@ -14,6 +14,7 @@ use rand_core::SeedableRng;
 use serde_json::json;
 
 use crate::output::{CliError, json_line, stdout};
+use crate::parallel_runs::{Report, RunContext, in_run_order};
 
 /// The CartPole subcommands.
 #[derive(Subcommand, Debug)]
@@ -209,27 +210,43 @@ fn dqn(args: DqnArgs) -> Result<(), CliError> {
     };
     config.episodes = args.episodes;
     config.validate().map_err(CliError::usage)?;
+    // The runs go side by side on the machine's cores, and print as if one after another.
+    let first = args.seed;
+    let runs = first.saturating_add(args.runs) - first;
     let mut out = stdout();
     let mut solved = Vec::new();
-    for seed in args.seed..args.seed.saturating_add(args.runs) {
+    let run = |i: u64, context: &RunContext<'_, (u64, DqnOutcome), CliError>| {
+        let seed = first + i;
         let mut trainer =
             DqnTrainer::new(config.clone(), Pcg64::seed_from_u64(seed)).map_err(CliError::usage)?;
-        if !args.json && args.runs > 1 {
-            writeln!(out, "Seed {seed}:")?;
+        if !args.json && runs > 1 {
+            context.line(format!("Seed {seed}:"));
         }
         let mut printed = 0;
         while !trainer.is_finished() {
+            if context.is_stopped() {
+                // An earlier run failed or the output closed: this result would be dropped.
+                return Err(CliError::usage("stopped"));
+            }
             trainer.advance(2_000).map_err(CliError::usage)?;
             if !args.json {
                 // The lesson prints as it trains.
                 for p in &trainer.progress()[printed..] {
-                    writeln!(out, "{p}")?;
+                    context.line(p.to_string());
                 }
                 printed = trainer.progress().len();
-                out.flush()?;
             }
         }
-        let outcome = trainer.outcome();
+        Ok((seed, trainer.outcome()))
+    };
+    in_run_order(runs, run, |report| {
+        let (seed, outcome) = match report {
+            Report::Line(text) => {
+                writeln!(out, "{text}")?;
+                return Ok(out.flush()?);
+            }
+            Report::Done(done) => done,
+        };
         solved.push(outcome.solved_after);
         if args.json {
             let means: Vec<f64> = outcome.progress.iter().map(|p| p.mean).collect();
@@ -249,7 +266,8 @@ fn dqn(args: DqnArgs) -> Result<(), CliError> {
                 None => writeln!(out, "Did not solve after {last} episodes")?,
             }
         }
-    }
+        Ok(out.flush()?)
+    })?;
     if !args.json && args.runs > 1 {
         let mut afters: Vec<usize> = solved.iter().flatten().copied().collect();
         afters.sort_unstable();

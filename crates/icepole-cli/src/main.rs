@@ -7,6 +7,7 @@ mod cartpole;
 mod frozenlake;
 mod mdp;
 mod output;
+mod parallel_runs;
 
 use std::process::ExitCode;
 

@@ -48,6 +48,7 @@ pub use error::NnError;
 pub use linear::Linear;
 pub use matrix::Matrix;
 pub use mlp::{Activations, Mlp};
+pub use ops::layer::Activation;
 pub use tape::{Tape, Var};
 
 impl Mlp {

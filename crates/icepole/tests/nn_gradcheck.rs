@@ -1,6 +1,6 @@
 //! Every tape operation's backward pass against central finite differences of its forward pass.
 
-use icepole::nn::{Matrix, NnError, Tape, Var};
+use icepole::nn::{Activation, Matrix, NnError, Tape, Var};
 
 /// A reproducible matrix with entries spread over roughly ±2, none exactly 0.
 fn matrix(rows: usize, cols: usize, seed: f64) -> Matrix {
@@ -92,6 +92,55 @@ fn relu() {
         let t = tape.constant(&t);
         tape.mse(y, t)
     });
+}
+
+#[test]
+fn layer_with_and_without_relu() {
+    for activation in [Activation::Identity, Activation::Relu] {
+        let t = matrix(3, 5, 4.0);
+        check(
+            &[matrix(3, 4, 0.3), matrix(5, 4, 1.1), matrix(1, 5, 2.5)],
+            |tape, v| {
+                let y = tape.layer(v[0], v[1], v[2], activation)?;
+                let t = tape.constant(&t);
+                tape.mse(y, t)
+            },
+        );
+    }
+}
+
+/// The layer op promises the numbers of matmul_nt, add_bias and relu in turn, to the bit: the
+/// values and all three gradients, at the Q-network's batch size, with about half the ReLU
+/// inputs negative.
+#[test]
+fn layer_is_its_three_ops_bit_for_bit() {
+    let (x, w, b) = (matrix(64, 24, 0.7), matrix(48, 24, 1.9), matrix(1, 48, 0.2));
+    let t = matrix(64, 48, 3.1);
+    let run = |fused: bool| {
+        let mut tape = Tape::new();
+        let vars = [&x, &w, &b].map(|m| tape.parameter(m));
+        let y = if fused {
+            tape.layer(vars[0], vars[1], vars[2], Activation::Relu)
+        } else {
+            let y = tape.matmul_nt(vars[0], vars[1]).unwrap();
+            let y = tape.add_bias(y, vars[2]).unwrap();
+            tape.relu(y)
+        }
+        .unwrap();
+        let t = tape.constant(&t);
+        let loss = tape.huber(y, t, 1.0).unwrap();
+        tape.backward(loss).unwrap();
+        let bits = |m: &Matrix| m.as_slice().iter().map(|v| v.to_bits()).collect::<Vec<_>>();
+        let grads = vars.map(|v| bits(tape.grad(v).unwrap()));
+        (bits(tape.value(y)), grads)
+    };
+    let (fused, separate) = (run(true), run(false));
+    let zeros = fused.0.iter().filter(|&&v| v == 0).count();
+    assert!(
+        zeros > 64 * 48 / 4,
+        "too few ReLU zeros ({zeros}) to test the mask"
+    );
+    assert_eq!(fused, separate);
 }
 
 #[test]
@@ -198,6 +247,13 @@ fn bad_shapes_and_stale_variables_are_errors() {
         Err(NnError::ShapeMismatch { .. })
     ));
     assert!(tape.huber(a, b, 0.0).is_err());
+    assert!(matches!(
+        tape.layer(a, b, b, Activation::Relu),
+        Err(NnError::ShapeMismatch {
+            op: "layer bias",
+            ..
+        })
+    ));
     assert!(matches!(
         tape.backward(a),
         Err(NnError::ShapeMismatch { op: "backward", .. })

@@ -1,6 +1,7 @@
 //! A fully connected layer, `y = x · Wᵀ + b`, initialised as PyTorch's `nn.Linear`.
 
-use super::{Matrix, NnError, Tape, Var};
+use super::ops::layer;
+use super::{Activation, Matrix, NnError, Tape, Var};
 use crate::rng::uniform;
 use rand_core::Rng;
 
@@ -69,24 +70,28 @@ impl Linear {
         [&mut self.weight, &mut self.bias]
     }
 
-    /// Records `x · Wᵀ + b` on `tape` and returns (output, weight node, bias node).
-    pub fn record(&self, tape: &mut Tape, x: Var) -> Result<(Var, Var, Var), NnError> {
+    /// Records `activation(x · Wᵀ + b)` on `tape` and returns (output, weight node, bias node).
+    pub fn record(
+        &self,
+        tape: &mut Tape,
+        x: Var,
+        activation: Activation,
+    ) -> Result<(Var, Var, Var), NnError> {
         let w = tape.parameter(&self.weight);
         let b = tape.parameter(&self.bias);
-        let xw = tape.matmul_nt(x, w)?;
-        Ok((tape.add_bias(xw, b)?, w, b))
+        Ok((tape.layer(x, w, b, activation)?, w, b))
     }
 
-    /// `x · Wᵀ + b` into `out` without a tape (inference); `x` must have `inputs` columns.
-    pub(crate) fn apply(&self, x: &Matrix, out: &mut Matrix, scratch: &mut alloc::vec::Vec<f64>) {
+    /// `activation(x · Wᵀ + b)` into `out` without a tape (inference), the same numbers as
+    /// [`record`](Self::record); `x` must have `inputs` columns.
+    pub(crate) fn apply(
+        &self,
+        x: &Matrix,
+        activation: Activation,
+        out: &mut Matrix,
+        scratch: &mut alloc::vec::Vec<f64>,
+    ) {
         out.reshape_for_overwrite(x.rows(), self.outputs());
-        super::ops::matmul::forward_nt(x, &self.weight, out, scratch);
-        let bias = self.bias.as_slice();
-        for r in 0..x.rows() {
-            out.row_mut(r)
-                .iter_mut()
-                .zip(bias)
-                .for_each(|(o, b)| *o += b);
-        }
+        layer::forward(x, &self.weight, &self.bias, activation, out, scratch);
     }
 }

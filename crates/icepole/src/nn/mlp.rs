@@ -1,6 +1,6 @@
 //! A multilayer perceptron: [`Linear`] layers with ReLU between them (none after the last).
 
-use super::{Linear, Matrix, NnError, Tape, Var};
+use super::{Activation, Linear, Matrix, NnError, Tape, Var};
 use alloc::vec::Vec;
 use rand_core::Rng;
 
@@ -99,13 +99,9 @@ impl Mlp {
         params.clear();
         let mut h = x;
         for (i, layer) in self.layers.iter().enumerate() {
-            let (y, w, b) = layer.record(tape, h)?;
+            let (y, w, b) = layer.record(tape, h, self.activation_after(i))?;
             params.extend([w, b]);
-            h = if i + 1 < self.layers.len() {
-                tape.relu(y)?
-            } else {
-                y
-            };
+            h = y;
         }
         Ok(h)
     }
@@ -123,18 +119,14 @@ impl Mlp {
                 right: (x.rows(), self.inputs()),
             });
         }
-        let last = self.layers.len() - 1;
         for (i, layer) in self.layers.iter().enumerate() {
+            let activation = self.activation_after(i);
             if i == 0 {
-                layer.apply(x, &mut buffers.current, &mut buffers.scratch);
+                layer.apply(x, activation, &mut buffers.current, &mut buffers.scratch);
             } else {
-                layer.apply(&buffers.current, &mut buffers.next, &mut buffers.scratch);
+                let (input, out) = (&buffers.current, &mut buffers.next);
+                layer.apply(input, activation, out, &mut buffers.scratch);
                 core::mem::swap(&mut buffers.current, &mut buffers.next);
-            }
-            if i < last {
-                let h = buffers.current.as_mut_slice();
-                h.iter_mut()
-                    .for_each(|v| *v = if *v <= 0.0 { 0.0 } else { *v });
             }
         }
         Ok(&buffers.current)
@@ -167,6 +159,15 @@ impl Mlp {
             }
         }
         Ok(())
+    }
+
+    /// A ReLU after every layer but the last.
+    fn activation_after(&self, layer: usize) -> Activation {
+        if layer + 1 < self.layers.len() {
+            Activation::Relu
+        } else {
+            Activation::Identity
+        }
     }
 
     fn clone_params(&self) -> impl Iterator<Item = &[f64]> {

@@ -3,5 +3,6 @@
 
 pub(crate) mod elementwise;
 pub(crate) mod gather;
+pub(crate) mod layer;
 pub(crate) mod loss;
 pub(crate) mod matmul;

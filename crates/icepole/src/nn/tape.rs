@@ -6,8 +6,8 @@
 //! node after everything that uses it. [`Tape::clear`] keeps every buffer, so rebuilding the
 //! same graph (one training update after another) allocates nothing.
 
-use super::ops::{elementwise, gather, loss, matmul};
-use super::{Matrix, NnError};
+use super::ops::{elementwise, gather, layer, loss, matmul};
+use super::{Activation, Matrix, NnError};
 use alloc::vec::Vec;
 
 /// A node on a [`Tape`]: the handle an operation returns and later ones take.
@@ -40,6 +40,12 @@ enum Op {
     Relu {
         x: usize,
     },
+    Layer {
+        x: usize,
+        w: usize,
+        b: usize,
+        activation: Activation,
+    },
     Gather {
         x: usize,
         start: usize,
@@ -68,6 +74,7 @@ pub struct Tape {
     needs_grad: Vec<bool>,
     indices: Vec<usize>,
     scratch: Vec<f64>,
+    masked_grad: Matrix,
     len: usize,
 }
 
@@ -169,6 +176,27 @@ impl Tape {
         let x = self.check(x)?;
         let shape = self.values[x].shape();
         Ok(self.push(Op::Relu { x }, shape, &[x]))
+    }
+
+    /// `act(x · Wᵀ + b)`: a whole fully connected layer as one node, with `w` out x in and `b`
+    /// 1 x out. The same numbers as [`matmul_nt`](Self::matmul_nt), [`add_bias`](Self::add_bias)
+    /// and (for [`Activation::Relu`]) [`relu`](Self::relu) in turn, computed faster.
+    pub fn layer(
+        &mut self,
+        x: Var,
+        w: Var,
+        b: Var,
+        activation: Activation,
+    ) -> Result<Var, NnError> {
+        let (x, w, b) = (self.check(x)?, self.check(w)?, self.check(b)?);
+        let shape = layer::shape(&self.values[x], &self.values[w], &self.values[b])?;
+        let op = Op::Layer {
+            x,
+            w,
+            b,
+            activation,
+        };
+        Ok(self.push(op, shape, &[x, w, b]))
     }
 
     /// One element per row: `y[r] = x[r, indices[r]]` (Q of the action taken), rows x 1.
@@ -277,6 +305,25 @@ impl Tape {
                     }
                 }
                 Op::Relu { x } => elementwise::relu_backward(&values[x], g, &mut lower[x]),
+                Op::Layer {
+                    x,
+                    w,
+                    b,
+                    activation,
+                } => {
+                    let out = &values[i];
+                    let dpre =
+                        layer::pre_activation_grad(g, out, activation, &mut self.masked_grad);
+                    if need[x] {
+                        layer::backward_x(dpre, &values[w], &mut lower[x]);
+                    }
+                    if need[w] {
+                        layer::backward_w(dpre, &values[x], &mut lower[w]);
+                    }
+                    if need[b] {
+                        layer::backward_b(dpre, &mut lower[b]);
+                    }
+                }
                 Op::Gather { x, start, len } => {
                     gather::backward(g, &self.indices[start..start + len], &mut lower[x]);
                 }
@@ -367,6 +414,19 @@ impl Tape {
             }
             Op::AddBias { x, bias } => elementwise::add_bias_forward(&lower[x], &lower[bias], out),
             Op::Relu { x } => elementwise::relu_forward(&lower[x], out),
+            Op::Layer {
+                x,
+                w,
+                b,
+                activation,
+            } => layer::forward(
+                &lower[x],
+                &lower[w],
+                &lower[b],
+                activation,
+                out,
+                &mut self.scratch,
+            ),
             Op::Gather { x, start, len } => {
                 gather::forward(&lower[x], &self.indices[start..start + len], out);
             }

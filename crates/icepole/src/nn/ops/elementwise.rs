@@ -65,7 +65,7 @@ pub(crate) fn relu_backward(x: &Matrix, grad: &Matrix, grad_x: &mut Matrix) {
 /// Whether a ReLU lets `x` (and its gradient) through: above 0, or NaN. (`|`, not `||`, which
 /// would branch.)
 #[inline(always)]
-fn passes_relu(x: f64) -> bool {
+pub(crate) fn passes_relu(x: f64) -> bool {
     (x > 0.0) | x.is_nan()
 }
 
@@ -73,6 +73,6 @@ fn passes_relu(x: f64) -> bool {
 /// predictor guesses, and the compiler turns an `if` here into exactly such a branch (measured:
 /// a quarter of an update's time went on mispredicted ReLU branches).
 #[inline(always)]
-fn keep_where(x: f64, keep: bool) -> f64 {
+pub(crate) fn keep_where(x: f64, keep: bool) -> f64 {
     f64::from_bits(x.to_bits() & u64::from(keep).wrapping_neg())
 }

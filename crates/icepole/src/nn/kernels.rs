@@ -4,12 +4,13 @@
 //! every output element is its starting value plus its products added one at a time in index
 //! order, each product rounded before it is added (Rust never fuses a multiply and an add on
 //! its own). The loops are free to block rows and columns however runs fastest, because the
-//! rule fixes every bit of the result: the SIMD width of the machine (SSE2, AVX, wasm's
+//! rule fixes every bit of the result: the SIMD width of the machine (SSE2, AVX, AVX-512, wasm's
 //! simd128) cannot change it, so a seed trains the same network natively and in the browser.
 //!
-//! Zero multipliers are skipped where that pays (after a ReLU about half of them are zero).
-//! Skipping changes no result: a sum that starts at +0 can never become -0, so adding a ±0
-//! product leaves it as it was.
+//! Zero multipliers are skipped where that pays (after a ReLU half or more of them are zero),
+//! and computed like any other where it does not. Either way the result is the same: a sum that
+//! starts at +0 can never become -0, so adding a ±0 product leaves it as it was. (Only a 0 times
+//! an infinite weight would differ, NaN against skipped, and training has failed by then.)
 //!
 //! The dot product behind `matmul_nt` (single states, for acting) keeps four partial sums, a
 //! different order from the batch rule, well inside 1e-12 of PyTorch's results at these sizes.
@@ -67,8 +68,10 @@ pub(crate) fn matmul_nt_transposed(
 /// `a` needs no transposed copy.
 pub(crate) fn matmul_tn_acc(a: &[f64], b: &[f64], c: &mut [f64], (m, k, n): (usize, usize, usize)) {
     #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
-    if std::is_x86_feature_detected!("avx") {
-        return avx::matmul_tn_acc(a, b, c, (m, k, n));
+    if std::is_x86_feature_detected!("avx512f") {
+        return x86::matmul_tn_acc_avx512(a, b, c, (m, k, n));
+    } else if std::is_x86_feature_detected!("avx") {
+        return x86::matmul_tn_acc_avx(a, b, c, (m, k, n));
     }
     matmul_tn_acc_blocked::<WIDEST_PAIRS>(a, b, c, (m, k, n));
 }
@@ -118,39 +121,106 @@ pub(crate) fn matmul_nt_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: us
 /// wide (the Q-values, a 4-input layer's weight gradient) go several rows at a time instead, so
 /// that the additions of different rows overlap rather than wait on each other.
 ///
-/// On an x86-64 processor with AVX (checked once, at run time, when `std` is on) the same loops
-/// run compiled for AVX: the same bits, in about four fifths of the time.
+/// On an x86-64 processor with AVX or AVX-512 (checked at run time, when `std` is on) the loops
+/// run compiled for it, the same bits faster (see [`x86`]).
 pub(crate) fn matmul_nn_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
     #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
-    if std::is_x86_feature_detected!("avx") {
-        return avx::matmul_nn_acc(a, b, c, m, k, n);
+    if std::is_x86_feature_detected!("avx512f") {
+        return x86::matmul_nn_acc_avx512(a, b, c, m, k, n);
+    } else if std::is_x86_feature_detected!("avx") {
+        return x86::matmul_nn_acc_avx(a, b, c, m, k, n);
     }
     matmul_nn_acc_blocked::<WIDEST_PAIRS>(a, b, c, m, k, n);
 }
 
-/// The kernels compiled for AVX, for [`matmul_nn_acc`] to call when the processor has it.
+/// The kernels compiled for AVX or AVX-512, for [`matmul_nn_acc`] and [`matmul_tn_acc`] to call
+/// when the processor has them.
 #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
-mod avx {
+mod x86 {
+    use super::{Multipliers, dense};
+
     /// [`super::matmul_nn_acc`] with AVX's sixteen four-lane registers: 48-column blocks.
     #[allow(unsafe_code)]
-    pub(super) fn matmul_nn_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
+    pub(super) fn matmul_nn_acc_avx(
+        a: &[f64],
+        b: &[f64],
+        c: &mut [f64],
+        m: usize,
+        k: usize,
+        n: usize,
+    ) {
         #[target_feature(enable = "avx")]
-        fn compiled_for_avx(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
+        fn compiled(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
             super::matmul_nn_acc_blocked::<24>(a, b, c, m, k, n);
         }
         // SAFETY: only called once `is_x86_feature_detected!("avx")` has said yes.
-        unsafe { compiled_for_avx(a, b, c, m, k, n) }
+        unsafe { compiled(a, b, c, m, k, n) }
     }
 
     /// [`super::matmul_tn_acc`] with AVX's registers, as above.
     #[allow(unsafe_code)]
-    pub(super) fn matmul_tn_acc(a: &[f64], b: &[f64], c: &mut [f64], shape: (usize, usize, usize)) {
+    pub(super) fn matmul_tn_acc_avx(
+        a: &[f64],
+        b: &[f64],
+        c: &mut [f64],
+        shape: (usize, usize, usize),
+    ) {
         #[target_feature(enable = "avx")]
-        fn compiled_for_avx(a: &[f64], b: &[f64], c: &mut [f64], shape: (usize, usize, usize)) {
+        fn compiled(a: &[f64], b: &[f64], c: &mut [f64], shape: (usize, usize, usize)) {
             super::matmul_tn_acc_blocked::<24>(a, b, c, shape);
         }
         // SAFETY: only called once `is_x86_feature_detected!("avx")` has said yes.
-        unsafe { compiled_for_avx(a, b, c, shape) }
+        unsafe { compiled(a, b, c, shape) }
+    }
+
+    /// [`super::matmul_nn_acc`] with AVX-512's thirty-two eight-lane registers. Where a row has
+    /// at most four multipliers or four columns (a 4-input layer, the two Q-values and their
+    /// gradients), gathering its nonzero terms cannot pay, and eight lanes make a row too narrow
+    /// to keep the adders busy: every product is computed, zeros too, for two to eight rows at a
+    /// time, 2 to 4 times faster there. Wider products gather as with AVX. Measured on the
+    /// 4-24-48-2 update: 35 -> 31 us against the AVX loops (best of 30 rounds); computing the
+    /// wide, sparse products densely as well made the update slower.
+    #[allow(unsafe_code)]
+    pub(super) fn matmul_nn_acc_avx512(
+        a: &[f64],
+        b: &[f64],
+        c: &mut [f64],
+        m: usize,
+        k: usize,
+        n: usize,
+    ) {
+        #[target_feature(enable = "avx512f")]
+        fn compiled(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: usize, n: usize) {
+            if k <= 4 || n <= 4 {
+                let (a, b, c) = (&a[..m * k], &b[..k * n], &mut c[..m * n]);
+                dense::<8>(a, Multipliers::rows_of(k), b, c, (m, n));
+            } else {
+                super::matmul_nn_acc_blocked::<24>(a, b, c, m, k, n);
+            }
+        }
+        // SAFETY: only called once `is_x86_feature_detected!("avx512f")` has said yes.
+        unsafe { compiled(a, b, c, m, k, n) }
+    }
+
+    /// [`super::matmul_tn_acc`] with AVX-512's registers, dense or gathered as above.
+    #[allow(unsafe_code)]
+    pub(super) fn matmul_tn_acc_avx512(
+        a: &[f64],
+        b: &[f64],
+        c: &mut [f64],
+        (m, k, n): (usize, usize, usize),
+    ) {
+        #[target_feature(enable = "avx512f")]
+        fn compiled(a: &[f64], b: &[f64], c: &mut [f64], (m, k, n): (usize, usize, usize)) {
+            if k <= 4 || n <= 4 {
+                let (a, b, c) = (&a[..m * k], &b[..m * n], &mut c[..k * n]);
+                dense::<8>(a, Multipliers::columns_of(m, k), b, c, (k, n));
+            } else {
+                super::matmul_tn_acc_blocked::<24>(a, b, c, (m, k, n));
+            }
+        }
+        // SAFETY: only called once `is_x86_feature_detected!("avx512f")` has said yes.
+        unsafe { compiled(a, b, c, (m, k, n)) }
     }
 }
 
@@ -170,8 +240,7 @@ fn matmul_nn_acc_blocked<const WIDEST: usize>(
         return;
     }
     match n {
-        2 => narrow::<8, 1>(a, b, c, k),
-        4 => narrow::<4, 2>(a, b, c, k),
+        2 | 4 => dense::<2>(a, Multipliers::rows_of(k), b, c, (m, n)),
         _ => {
             let mut terms = [(0.0, 0); GATHER];
             for (a_row, c_row) in a.chunks_exact(k).zip(c.chunks_exact_mut(n)) {
@@ -280,43 +349,148 @@ fn column_block<const PAIRS: usize>(
     }
 }
 
-/// `c += a · b` for an output 2·PAIRS columns wide, R rows at a time (then one at a time for
-/// the rest), without skipping zeros: with so few columns a row's gathering would cost more
-/// than it saves.
-#[inline(always)]
-fn narrow<const R: usize, const PAIRS: usize>(a: &[f64], b: &[f64], c: &mut [f64], k: usize) {
-    let n = 2 * PAIRS;
-    let mut a_blocks = a.chunks_exact(R * k);
-    let mut c_blocks = c.chunks_exact_mut(R * n);
-    for (a_block, c_block) in a_blocks.by_ref().zip(c_blocks.by_ref()) {
-        rows_block::<R, PAIRS>(a_block, b, c_block, k);
+/// Where a dense product's multipliers lie: the multiplier of output row r at step p is
+/// `a[r · row_stride + p · step_stride]`. For `a · b` that is row r of `a` (strides k, 1); for
+/// `aᵀ · b` it is column r of `a` (strides 1, k).
+#[derive(Clone, Copy)]
+struct Multipliers {
+    row_stride: usize,
+    step_stride: usize,
+    steps: usize,
+}
+
+impl Multipliers {
+    /// The rows of an m x k `a`, for `a · b`.
+    fn rows_of(k: usize) -> Self {
+        Self {
+            row_stride: k,
+            step_stride: 1,
+            steps: k,
+        }
     }
-    let a_rest = a_blocks.remainder().chunks_exact(k);
-    for (a_row, c_row) in a_rest.zip(c_blocks.into_remainder().chunks_exact_mut(n)) {
-        rows_block::<1, PAIRS>(a_row, b, c_row, k);
+
+    /// The columns of an m x k `a`, for `aᵀ · b`.
+    fn columns_of(m: usize, k: usize) -> Self {
+        Self {
+            row_stride: 1,
+            step_stride: k,
+            steps: m,
+        }
     }
 }
 
-/// R rows of `a` (R x k) times `b` (k x 2·PAIRS), added into R rows of `c`, all in registers.
+/// `c += A · b` without skipping zeros, for `rows` output rows n columns wide, with A's
+/// multipliers where `multipliers` says: column blocks, each computed R rows at a time, R chosen
+/// per block width so that R rows of it fill about twelve registers of `LANES` lanes.
 #[inline(always)]
-fn rows_block<const R: usize, const PAIRS: usize>(a: &[f64], b: &[f64], c: &mut [f64], k: usize) {
-    let n = 2 * PAIRS;
+fn dense<const LANES: usize>(
+    a: &[f64],
+    multipliers: Multipliers,
+    b: &[f64],
+    c: &mut [f64],
+    (rows, n): (usize, usize),
+) {
+    let mut j = 0;
+    if LANES >= 8 {
+        while j + 48 <= n {
+            dense_columns::<2, 24>(a, multipliers, b, c, (rows, n), j);
+            j += 48;
+        }
+        if j + 24 <= n {
+            dense_columns::<4, 12>(a, multipliers, b, c, (rows, n), j);
+            j += 24;
+        }
+        while j + 16 <= n {
+            dense_columns::<4, 8>(a, multipliers, b, c, (rows, n), j);
+            j += 16;
+        }
+    }
+    while j + 8 <= n {
+        dense_columns::<4, 4>(a, multipliers, b, c, (rows, n), j);
+        j += 8;
+    }
+    if j + 4 <= n {
+        dense_columns::<4, 2>(a, multipliers, b, c, (rows, n), j);
+        j += 4;
+    }
+    if j + 2 <= n {
+        dense_columns::<8, 1>(a, multipliers, b, c, (rows, n), j);
+        j += 2;
+    }
+    if j < n {
+        let Multipliers {
+            row_stride,
+            step_stride,
+            steps,
+        } = multipliers;
+        for (r, c_row) in c.chunks_exact_mut(n).enumerate().take(rows) {
+            let mut sum = c_row[j];
+            for p in 0..steps {
+                sum += a[r * row_stride + p * step_stride] * b[p * n + j];
+            }
+            c_row[j] = sum;
+        }
+    }
+}
+
+/// Columns `j..j + 2·PAIRS` of every output row, R rows at a time (then one at a time).
+#[inline(always)]
+fn dense_columns<const R: usize, const PAIRS: usize>(
+    a: &[f64],
+    multipliers: Multipliers,
+    b: &[f64],
+    c: &mut [f64],
+    (rows, n): (usize, usize),
+    j: usize,
+) {
+    let mut r = 0;
+    while r + R <= rows {
+        let a_block = &a[r * multipliers.row_stride..];
+        dense_block::<R, PAIRS>(a_block, multipliers, b, &mut c[r * n..], n, j);
+        r += R;
+    }
+    while r < rows {
+        let a_row = &a[r * multipliers.row_stride..];
+        dense_block::<1, PAIRS>(a_row, multipliers, b, &mut c[r * n..], n, j);
+        r += 1;
+    }
+}
+
+/// R output rows (from the start of `c`, rows n apart) times columns `j..j + 2·PAIRS`, all in
+/// registers while every step's products are added in.
+#[inline(always)]
+fn dense_block<const R: usize, const PAIRS: usize>(
+    a: &[f64],
+    multipliers: Multipliers,
+    b: &[f64],
+    c: &mut [f64],
+    n: usize,
+    j: usize,
+) {
+    let Multipliers {
+        row_stride,
+        step_stride,
+        steps,
+    } = multipliers;
     let mut acc = [[F64x2::splat(0.0); PAIRS]; R];
-    for (acc_row, c_row) in acc.iter_mut().zip(c.chunks_exact(n)) {
-        for (sum, pair) in acc_row.iter_mut().zip(c_row.chunks_exact(2)) {
+    for (r, acc_row) in acc.iter_mut().enumerate() {
+        let out = &c[r * n + j..r * n + j + 2 * PAIRS];
+        for (sum, pair) in acc_row.iter_mut().zip(out.chunks_exact(2)) {
             *sum = F64x2::load(pair);
         }
     }
-    for (p, b_row) in b.chunks_exact(n).enumerate().take(k) {
+    for p in 0..steps {
+        let b_row = &b[p * n + j..p * n + j + 2 * PAIRS];
         for (r, acc_row) in acc.iter_mut().enumerate() {
-            let s = F64x2::splat(a[r * k + p]);
+            let s = F64x2::splat(a[r * row_stride + p * step_stride]);
             for (sum, pair) in acc_row.iter_mut().zip(b_row.chunks_exact(2)) {
                 *sum = sum.add_product(s, F64x2::load(pair));
             }
         }
     }
-    for (acc_row, c_row) in acc.iter().zip(c.chunks_exact_mut(n)) {
-        for (sum, pair) in acc_row.iter().zip(c_row.chunks_exact_mut(2)) {
+    for (r, acc_row) in acc.iter().enumerate() {
+        let out = &mut c[r * n + j..r * n + j + 2 * PAIRS];
+        for (sum, pair) in acc_row.iter().zip(out.chunks_exact_mut(2)) {
             sum.store(pair);
         }
     }
@@ -392,10 +566,17 @@ mod tests {
                 let b = sample(&mut rng, k, n, 0.1);
                 let start = sample(&mut rng, m, n, 0.3);
                 let (mut fast, mut portable) = (start.clone(), start.clone());
+                let portable_start = start.clone();
                 let mut plain = start;
                 matmul_nn_acc(&a, &b, &mut fast, m, k, n);
                 matmul_nn_acc_blocked::<8>(&a, &b, &mut portable, m, k, n);
+                let mut wide = portable_start.clone();
+                dense::<8>(&a, Multipliers::rows_of(k), &b, &mut wide, (m, n));
                 plain_nn_acc(&a, &b, &mut plain, m, k, n);
+                assert!(
+                    same_bits(&wide, &plain),
+                    "dense {m}x{k}x{n}, zeros {zero_share}"
+                );
                 assert!(same_bits(&fast, &plain), "{m}x{k}x{n}, zeros {zero_share}");
                 assert!(
                     same_bits(&portable, &plain),
@@ -425,10 +606,13 @@ mod tests {
             transpose_into(&a, m, k, &mut at);
             let start = sample(&mut rng, k, n, 0.0);
             let (mut fast, mut portable) = (start.clone(), start.clone());
-            let mut plain = start;
+            let mut plain = start.clone();
             matmul_tn_acc(&a, &b, &mut fast, (m, k, n));
             matmul_tn_acc_blocked::<8>(&a, &b, &mut portable, (m, k, n));
+            let mut wide = start.clone();
+            dense::<8>(&a, Multipliers::columns_of(m, k), &b, &mut wide, (k, n));
             plain_nn_acc(&at, &b, &mut plain, k, m, n);
+            assert!(same_bits(&wide, &plain), "tn dense {m}x{k}x{n}");
             assert!(same_bits(&fast, &plain), "tn {m}x{k}x{n}");
             assert!(same_bits(&portable, &plain), "tn portable {m}x{k}x{n}");
         }

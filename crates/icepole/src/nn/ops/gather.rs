@@ -23,14 +23,14 @@ pub(crate) fn shape(x: &Matrix, indices: &[usize]) -> Result<(usize, usize), NnE
     Ok((x.rows(), 1))
 }
 
-/// y[r] = x[r, indices[r]].
+/// `y[r] = x[r, indices[r]]`.
 pub(crate) fn forward(x: &Matrix, indices: &[usize], out: &mut Matrix) {
     for (r, (o, &i)) in out.as_mut_slice().iter_mut().zip(indices).enumerate() {
         *o = x.row(r)[i];
     }
 }
 
-/// dx[r, indices[r]] += dy[r].
+/// `dx[r, indices[r]] += dy[r]`.
 pub(crate) fn backward(grad: &Matrix, indices: &[usize], grad_x: &mut Matrix) {
     for (r, (g, &i)) in grad.as_slice().iter().zip(indices).enumerate() {
         grad_x.row_mut(r)[i] += g;

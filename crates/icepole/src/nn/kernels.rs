@@ -370,6 +370,11 @@ impl Multipliers {
     }
 
     /// The columns of an m x k `a`, for `aᵀ · b`.
+    // Only the AVX-512 kernels (and the tests) go through columns densely.
+    #[cfg_attr(
+        not(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx"))),
+        allow(dead_code)
+    )]
     fn columns_of(m: usize, k: usize) -> Self {
         Self {
             row_stride: 1,

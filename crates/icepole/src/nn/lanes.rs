@@ -10,8 +10,8 @@ use core::ops::{Add, Div, Mul, Sub};
 
 #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
 use core::arch::wasm32::{
-    f64x2_abs, f64x2_add, f64x2_div, f64x2_lt, f64x2_mul, f64x2_splat, f64x2_sqrt, f64x2_sub, v128,
-    v128_andnot, v128_load, v128_store,
+    f64x2_abs, f64x2_add, f64x2_div, f64x2_le, f64x2_lt, f64x2_mul, f64x2_splat, f64x2_sqrt,
+    f64x2_sub, v128, v128_andnot, v128_load, v128_store,
 };
 
 /// Two lanes of `f64`.
@@ -68,6 +68,12 @@ impl F64x2 {
         let tiny = f64x2_lt(f64x2_abs(self.0), f64x2_splat(f64::MIN_POSITIVE));
         Self(v128_andnot(self.0, tiny))
     }
+
+    /// Each lane where the same lane of `gate` passes a ReLU (is above 0 or NaN), else +0.
+    #[inline(always)]
+    pub(crate) fn where_relu_passes(self, gate: Self) -> Self {
+        Self(v128_andnot(self.0, f64x2_le(gate.0, f64x2_splat(0.0))))
+    }
 }
 
 #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
@@ -104,7 +110,21 @@ impl F64x2 {
                 .map(|x| if x.abs() < f64::MIN_POSITIVE { 0.0 } else { x }),
         )
     }
+
+    /// Each lane where the same lane of `gate` passes a ReLU (is above 0 or NaN), else +0.
+    #[inline(always)]
+    pub(crate) fn where_relu_passes(self, gate: Self) -> Self {
+        let [x, y] = self.0;
+        let [gx, gy] = gate.0;
+        Self([
+            keep_where(x, passes_relu(gx)),
+            keep_where(y, passes_relu(gy)),
+        ])
+    }
 }
+
+#[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+use super::ops::elementwise::{keep_where, passes_relu};
 
 /// √x. With std it is the instruction the compiler knows how to vectorise; libm's version, for
 /// no_std, is an opaque single-lane one. Both are correctly rounded, so the results agree.

@@ -1,6 +1,7 @@
 //! A dense row-major matrix of `f64`: the only tensor the library needs.
 
 use super::NnError;
+use super::lanes::F64x2;
 use alloc::vec::Vec;
 
 /// A dense matrix stored row by row: element `(r, c)` is `data[r * cols + c]`.
@@ -91,7 +92,19 @@ impl Matrix {
 
     /// Whether every element is finite.
     pub fn is_finite(&self) -> bool {
-        self.data.iter().all(|v| v.is_finite())
+        // x · 0 is ±0 for a finite x and NaN for anything else, so the sum is 0 exactly when
+        // every element is finite. With no early exit the loop runs two lanes at a time: the
+        // short-circuiting check took 4.6 us of a 90 us update in wasm.
+        let mut pairs = self.data.chunks_exact(2);
+        let mut sum = F64x2::splat(0.0);
+        for pair in pairs.by_ref() {
+            let x = F64x2::load(pair);
+            sum = sum + x * F64x2::splat(0.0);
+        }
+        let rest: f64 = pairs.remainder().iter().map(|&x| x * 0.0).sum();
+        let mut lanes = [0.0; 2];
+        sum.store(&mut lanes);
+        lanes[0] + lanes[1] + rest == 0.0
     }
 
     /// Makes this a `rows x cols` matrix of zeros, reusing its allocation when it is big enough.
@@ -138,5 +151,28 @@ impl Matrix {
         self.data.clear();
         self.data.extend_from_slice(data);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn is_finite_finds_any_infinity_or_nan_in_any_lane() {
+        for len in [1, 2, 5, 8] {
+            let finite = Matrix::from_fn(1, len, |_, c| {
+                [f64::MAX, -f64::MAX, 0.0, -0.0, 1e-310][c % 5]
+            });
+            assert!(finite.is_finite(), "{len}");
+            for at in 0..len {
+                for bad in [f64::INFINITY, f64::NEG_INFINITY, f64::NAN] {
+                    let mut m = finite.clone();
+                    m.as_mut_slice()[at] = bad;
+                    assert!(!m.is_finite(), "{bad} at {at} of {len}");
+                }
+            }
+        }
+        assert!(Matrix::zeros(0, 3).is_finite());
     }
 }

@@ -5,6 +5,7 @@
 //! for bit, in fewer passes over the batch and with no nodes in between: a layer's update was
 //! spending as long on those passes and on zeroing their gradients as on its products.
 
+use crate::nn::lanes::F64x2;
 use crate::nn::ops::elementwise::{keep_where, passes_relu};
 use crate::nn::ops::matmul;
 use crate::nn::{Matrix, NnError};
@@ -44,17 +45,36 @@ pub(crate) fn forward(
 ) {
     matmul::forward_nt(x, w, out, scratch);
     let bias = b.as_slice();
-    let rows = out.as_mut_slice().chunks_exact_mut(bias.len());
-    match activation {
-        Activation::Identity => rows.for_each(|row| {
-            row.iter_mut().zip(bias).for_each(|(y, b)| *y += b);
-        }),
-        Activation::Relu => rows.for_each(|row| {
-            row.iter_mut().zip(bias).for_each(|(y, b)| {
-                let pre = *y + b;
-                *y = keep_where(pre, passes_relu(pre));
-            });
-        }),
+    for row in out.as_mut_slice().chunks_exact_mut(bias.len()) {
+        match activation {
+            Activation::Identity => by_pairs(row, bias, |y, b| y + b, |y, b| y + b),
+            Activation::Relu => by_pairs(
+                row,
+                bias,
+                |y, b| (y + b).where_relu_passes(y + b),
+                |y, b| keep_where(y + b, passes_relu(y + b)),
+            ),
+        }
+    }
+}
+
+/// `out[i] = f(out[i], with[i])`, two lanes at a time (`pair`), the odd last one alone
+/// (`single`): in the size-optimised wasm build nothing else vectorises these passes.
+#[inline(always)]
+fn by_pairs(
+    out: &mut [f64],
+    with: &[f64],
+    pair: impl Fn(F64x2, F64x2) -> F64x2,
+    single: impl Fn(f64, f64) -> f64,
+) {
+    let mut out_pairs = out.chunks_exact_mut(2);
+    let mut with_pairs = with.chunks_exact(2);
+    for (o, w) in out_pairs.by_ref().zip(with_pairs.by_ref()) {
+        pair(F64x2::load(o), F64x2::load(w)).store(o);
+    }
+    let rest = out_pairs.into_remainder().iter_mut();
+    for (o, w) in rest.zip(with_pairs.remainder()) {
+        *o = single(*o, *w);
     }
 }
 
@@ -71,10 +91,13 @@ pub(crate) fn pre_activation_grad<'a>(
         Activation::Identity => grad,
         Activation::Relu => {
             masked.reshape_for_overwrite(grad.rows(), grad.cols());
-            let it = masked.as_mut_slice().iter_mut().zip(grad.as_slice());
-            for ((m, &g), &y) in it.zip(out.as_slice()) {
-                *m = keep_where(g, passes_relu(y));
-            }
+            let masked_values = masked.as_mut_slice();
+            masked_values.copy_from_slice(grad.as_slice());
+            let (pair, single) = (
+                |g: F64x2, y| g.where_relu_passes(y),
+                |g, y| keep_where(g, passes_relu(y)),
+            );
+            by_pairs(masked_values, out.as_slice(), pair, single);
             masked
         }
     }
@@ -90,7 +113,10 @@ pub(crate) fn backward_w(dpre: &Matrix, x: &Matrix, grad_w: &mut Matrix) {
     matmul::backward_nt_right(dpre, x, grad_w);
 }
 
-/// db += the column sums of dpre.
+/// db += the column sums of dpre, row after row.
 pub(crate) fn backward_b(dpre: &Matrix, grad_b: &mut Matrix) {
-    super::elementwise::add_bias_backward_bias(dpre, grad_b);
+    let sums = grad_b.as_mut_slice();
+    for row in dpre.as_slice().chunks_exact(sums.len()) {
+        by_pairs(sums, row, |s, g| s + g, |s, g| s + g);
+    }
 }

@@ -2,8 +2,8 @@
 //! side by side.
 //!
 //! It computes exactly what `matmul_nt`, `add_bias` and `relu` compute one after another, bit
-//! for bit, in fewer passes over the batch and with no nodes in between: a layer's update was
-//! spending as long on those passes and on zeroing their gradients as on its products.
+//! for bit, in fewer passes over the batch and with no nodes in between: those passes, and
+//! zeroing the gradients of the nodes in between, took about a fifth of an update.
 
 use crate::nn::lanes::F64x2;
 use crate::nn::ops::elementwise::{keep_where, passes_relu};

@@ -5,6 +5,8 @@
 //! Run with `--release` for figures that mean anything:
 //! `wasm-pack test --headless --chrome --release web --test dqn_update_timing`.
 //! It checks that the updates learn (the loss falls); it does not fail on time.
+//! `scripts/wasm-vs-native.sh` times it and the native benchmark one right after the other, for
+//! a ratio of figures from the same minute.
 #![cfg(target_arch = "wasm32")]
 
 use icepole::agents::dqn::{DqnConfig, DqnTrainer};

@@ -238,3 +238,28 @@ fn dqn_json_runs_are_seeded() {
     }
     assert_ne!(runs[0]["env_steps"], runs[1]["env_steps"]);
 }
+
+#[test]
+fn dqn_runs_side_by_side_print_what_one_after_another_prints() {
+    let run = |seed: &str, runs: &str| {
+        stdout_lines(&icepole(&[
+            "cartpole",
+            "dqn",
+            "--episodes",
+            "120",
+            "--seed",
+            seed,
+            "--runs",
+            runs,
+        ]))
+    };
+    let together = run("3", "3");
+    let mut one_by_one = Vec::new();
+    for seed in ["3", "4", "5"] {
+        one_by_one.push(format!("Seed {seed}:"));
+        one_by_one.extend(run(seed, "1"));
+    }
+    let (summary, runs) = together.split_last().unwrap();
+    assert_eq!(runs, one_by_one);
+    assert!(summary.starts_with("Solved 0 of 3 runs"), "{summary}");
+}

@@ -284,36 +284,36 @@ fn wide_row<const WIDEST: usize>(
     }
 }
 
+/// For each `PAIRS => call` in turn, `call` on as many blocks of 2·PAIRS columns as still fit
+/// from column `j` on, `j` being each block's first column and ending past the last one. (A
+/// macro, because const generic arguments cannot be looped over.)
+macro_rules! column_blocks {
+    ($j:ident < $n:expr, $($pairs:expr => $call:expr),+ $(,)?) => {
+        $(
+            while $j + 2 * $pairs <= $n {
+                $call;
+                $j += 2 * $pairs;
+            }
+        )+
+    };
+}
+
 /// `c_row += Σ s · b[p, ..]` over `terms` = (s, offset of row p in `b`), block by block of
 /// columns: the widest blocks that fit first, then narrower ones for what is left.
 #[inline(always)]
 fn accumulate_row<const WIDEST: usize>(terms: &[(f64, usize)], b: &[f64], c_row: &mut [f64]) {
     let n = c_row.len();
     let mut j = 0;
-    while j + 2 * WIDEST <= n {
-        column_block::<WIDEST>(terms, b, j, c_row);
-        j += 2 * WIDEST;
+    column_blocks!(j < n, WIDEST => column_block::<WIDEST>(terms, b, j, c_row));
+    if WIDEST > 12 {
+        column_blocks!(j < n, 12 => column_block::<12>(terms, b, j, c_row));
     }
-    if WIDEST > 12 && j + 24 <= n {
-        column_block::<12>(terms, b, j, c_row);
-        j += 24;
-    }
-    while j + 16 <= n {
-        column_block::<8>(terms, b, j, c_row);
-        j += 16;
-    }
-    if j + 8 <= n {
-        column_block::<4>(terms, b, j, c_row);
-        j += 8;
-    }
-    if j + 4 <= n {
-        column_block::<2>(terms, b, j, c_row);
-        j += 4;
-    }
-    if j + 2 <= n {
-        column_block::<1>(terms, b, j, c_row);
-        j += 2;
-    }
+    column_blocks!(j < n,
+        8 => column_block::<8>(terms, b, j, c_row),
+        4 => column_block::<4>(terms, b, j, c_row),
+        2 => column_block::<2>(terms, b, j, c_row),
+        1 => column_block::<1>(terms, b, j, c_row),
+    );
     if j < n {
         let mut sum = c_row[j];
         for &(s, offset) in terms {
@@ -395,33 +395,19 @@ fn dense<const LANES: usize>(
     c: &mut [f64],
     (rows, n): (usize, usize),
 ) {
-    let mut j = 0;
+    let (mut j, shape) = (0, (rows, n));
     if LANES >= 8 {
-        while j + 48 <= n {
-            dense_columns::<2, 24>(a, multipliers, b, c, (rows, n), j);
-            j += 48;
-        }
-        if j + 24 <= n {
-            dense_columns::<4, 12>(a, multipliers, b, c, (rows, n), j);
-            j += 24;
-        }
-        while j + 16 <= n {
-            dense_columns::<4, 8>(a, multipliers, b, c, (rows, n), j);
-            j += 16;
-        }
+        column_blocks!(j < n,
+            24 => dense_columns::<2, 24>(a, multipliers, b, c, shape, j),
+            12 => dense_columns::<4, 12>(a, multipliers, b, c, shape, j),
+            8 => dense_columns::<4, 8>(a, multipliers, b, c, shape, j),
+        );
     }
-    while j + 8 <= n {
-        dense_columns::<4, 4>(a, multipliers, b, c, (rows, n), j);
-        j += 8;
-    }
-    if j + 4 <= n {
-        dense_columns::<4, 2>(a, multipliers, b, c, (rows, n), j);
-        j += 4;
-    }
-    if j + 2 <= n {
-        dense_columns::<8, 1>(a, multipliers, b, c, (rows, n), j);
-        j += 2;
-    }
+    column_blocks!(j < n,
+        4 => dense_columns::<4, 4>(a, multipliers, b, c, shape, j),
+        2 => dense_columns::<4, 2>(a, multipliers, b, c, shape, j),
+        1 => dense_columns::<8, 1>(a, multipliers, b, c, shape, j),
+    );
     if j < n {
         let Multipliers {
             row_stride,

@@ -7,6 +7,7 @@
 // Each includer uses a different part of it.
 #![allow(dead_code)]
 
+use core::mem::take;
 use icepole::nn::{Adam, AdamConfig, Matrix, Mlp, Tape, Var};
 use icepole::rng::{Pcg64, random_f64};
 use rand_core::SeedableRng;
@@ -66,15 +67,11 @@ impl UpdateWorkload {
     /// One update (forward, Huber loss on the taken actions, backward, Adam) on the next batch,
     /// reusing the workload's tape; returns the loss.
     pub fn update(&mut self) -> f64 {
-        let batch = self.next_batch();
-        let (tape, params) = (&mut self.tape, &mut self.params);
-        update(
-            &mut self.net,
-            &mut self.adam,
-            &self.batches[batch],
-            tape,
-            params,
-        )
+        // Lent out for the call, so that one path does every update.
+        let (mut tape, mut params) = (take(&mut self.tape), take(&mut self.params));
+        let loss = self.update_on(&mut tape, &mut params);
+        (self.tape, self.params) = (tape, params);
+        loss
     }
 
     /// [`update`](Self::update) on a tape the caller passes.

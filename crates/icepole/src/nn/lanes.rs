@@ -166,3 +166,23 @@ lanewise!(Add, add, f64x2_add, +);
 lanewise!(Sub, sub, f64x2_sub, -);
 lanewise!(Mul, mul, f64x2_mul, *);
 lanewise!(Div, div, f64x2_div, /);
+
+/// `out[i] = f(out[i], with[i])`, two lanes at a time (`pair`), the odd last one alone
+/// (`single`): in the size-optimised wasm build nothing else vectorises such a pass.
+#[inline(always)]
+pub(crate) fn by_pairs(
+    out: &mut [f64],
+    with: &[f64],
+    pair: impl Fn(F64x2, F64x2) -> F64x2,
+    single: impl Fn(f64, f64) -> f64,
+) {
+    let mut out_pairs = out.chunks_exact_mut(2);
+    let mut with_pairs = with.chunks_exact(2);
+    for (o, w) in out_pairs.by_ref().zip(with_pairs.by_ref()) {
+        pair(F64x2::load(o), F64x2::load(w)).store(o);
+    }
+    let rest = out_pairs.into_remainder().iter_mut();
+    for (o, w) in rest.zip(with_pairs.remainder()) {
+        *o = single(*o, *w);
+    }
+}

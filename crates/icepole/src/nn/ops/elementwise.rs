@@ -1,5 +1,6 @@
 //! Bias add and ReLU, forward and backward side by side.
 
+use crate::nn::lanes::by_pairs;
 use crate::nn::{Matrix, NnError};
 
 /// The shape of `x + bias`, where `bias` is one row broadcast over the rows of `x`.
@@ -31,13 +32,14 @@ pub(crate) fn add_bias_backward_x(grad: &Matrix, grad_x: &mut Matrix) {
     }
 }
 
-/// dbias += the column sums of dy.
+/// dbias += the column sums of dy, row after row.
 pub(crate) fn add_bias_backward_bias(grad: &Matrix, grad_bias: &mut Matrix) {
-    let gb = grad_bias.as_mut_slice();
-    for r in 0..grad.rows() {
-        for (b, g) in gb.iter_mut().zip(grad.row(r)) {
-            *b += g;
-        }
+    let sums = grad_bias.as_mut_slice();
+    if sums.is_empty() {
+        return;
+    }
+    for row in grad.as_slice().chunks_exact(sums.len()) {
+        by_pairs(sums, row, |s, g| s + g, |s, g| s + g);
     }
 }
 

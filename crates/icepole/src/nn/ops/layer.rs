@@ -5,7 +5,7 @@
 //! for bit, in fewer passes over the batch and with no nodes in between: those passes, and
 //! zeroing the gradients of the nodes in between, took about a fifth of an update.
 
-use crate::nn::lanes::F64x2;
+use crate::nn::lanes::{F64x2, by_pairs};
 use crate::nn::ops::elementwise::{keep_where, passes_relu};
 use crate::nn::ops::matmul;
 use crate::nn::{Matrix, NnError};
@@ -45,6 +45,9 @@ pub(crate) fn forward(
 ) {
     matmul::forward_nt(x, w, out, scratch);
     let bias = b.as_slice();
+    if bias.is_empty() {
+        return;
+    }
     for row in out.as_mut_slice().chunks_exact_mut(bias.len()) {
         match activation {
             Activation::Identity => by_pairs(row, bias, |y, b| y + b, |y, b| y + b),
@@ -55,26 +58,6 @@ pub(crate) fn forward(
                 |y, b| keep_where(y + b, passes_relu(y + b)),
             ),
         }
-    }
-}
-
-/// `out[i] = f(out[i], with[i])`, two lanes at a time (`pair`), the odd last one alone
-/// (`single`): in the size-optimised wasm build nothing else vectorises these passes.
-#[inline(always)]
-fn by_pairs(
-    out: &mut [f64],
-    with: &[f64],
-    pair: impl Fn(F64x2, F64x2) -> F64x2,
-    single: impl Fn(f64, f64) -> f64,
-) {
-    let mut out_pairs = out.chunks_exact_mut(2);
-    let mut with_pairs = with.chunks_exact(2);
-    for (o, w) in out_pairs.by_ref().zip(with_pairs.by_ref()) {
-        pair(F64x2::load(o), F64x2::load(w)).store(o);
-    }
-    let rest = out_pairs.into_remainder().iter_mut();
-    for (o, w) in rest.zip(with_pairs.remainder()) {
-        *o = single(*o, *w);
     }
 }
 
@@ -113,10 +96,7 @@ pub(crate) fn backward_w(dpre: &Matrix, x: &Matrix, grad_w: &mut Matrix) {
     matmul::backward_nt_right(dpre, x, grad_w);
 }
 
-/// db += the column sums of dpre, row after row.
+/// db += the column sums of dpre.
 pub(crate) fn backward_b(dpre: &Matrix, grad_b: &mut Matrix) {
-    let sums = grad_b.as_mut_slice();
-    for row in dpre.as_slice().chunks_exact(sums.len()) {
-        by_pairs(sums, row, |s, g| s + g, |s, g| s + g);
-    }
+    super::elementwise::add_bias_backward_bias(dpre, grad_b);
 }

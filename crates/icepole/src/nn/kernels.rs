@@ -18,6 +18,9 @@
 use super::lanes::F64x2;
 use alloc::vec::Vec;
 
+#[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
+mod avx512;
+
 /// `a · b` over equal-length slices, with four partial sums.
 #[inline]
 pub(crate) fn dot(a: &[f64], b: &[f64]) -> f64 {
@@ -61,6 +64,29 @@ pub(crate) fn matmul_nt_transposed(
     transpose_into(b, n, k, scratch);
     c.fill(0.0);
     matmul_nn_acc(a, scratch, c, m, k, n);
+}
+
+/// `c = act(a · bᵀ + bias)` (a layer's output, `b` its n x k weights) in one pass, where a
+/// kernel for that exists on this processor (AVX-512, for 4 < k <= 64 and n > 4, with at least
+/// 8 rows); `relu` picks the activation. Otherwise it returns false and leaves `c` as it was,
+/// for the caller to compute in steps. The bits are those of the steps either way.
+pub(crate) fn try_layer(
+    a: &[f64],
+    b: &[f64],
+    bias: &[f64],
+    relu: bool,
+    c: &mut [f64],
+    (m, k, n): (usize, usize, usize),
+    scratch: &mut Vec<f64>,
+) -> bool {
+    #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
+    if m >= 8 && k > 4 && k <= 64 && n > 4 && std::is_x86_feature_detected!("avx512f") {
+        transpose_into(b, n, k, scratch);
+        x86::layer_avx512(a, scratch, bias, relu, c, m);
+        return true;
+    }
+    let _ = (a, b, bias, relu, c, (m, k, n), scratch);
+    false
 }
 
 /// `c += aᵀ · b`, with `a` m x k, `b` m x n and `c` k x n (a weight gradient `dYᵀ · X`), by the
@@ -177,9 +203,9 @@ mod x86 {
     /// at most four multipliers or four columns (a 4-input layer, the two Q-values and their
     /// gradients), gathering its nonzero terms cannot pay, and eight lanes make a row too narrow
     /// to keep the adders busy: every product is computed, zeros too, for two to eight rows at a
-    /// time, 2 to 4 times faster there. Wider products gather as with AVX. Measured on the
-    /// 4-24-48-2 update: 35 -> 31 us against the AVX loops (best of 30 rounds); computing the
-    /// wide, sparse products densely as well made the update slower.
+    /// time, 2 to 4 times faster there. Measured on the 4-24-48-2 update: 35 -> 31 us against
+    /// the AVX loops (best of 30 rounds); computing the wide, sparse products densely as well
+    /// made the update slower. Those go to [`super::avx512`], which gathers as the AVX loops do.
     #[allow(unsafe_code)]
     pub(super) fn matmul_nn_acc_avx512(
         a: &[f64],
@@ -195,11 +221,25 @@ mod x86 {
                 let (a, b, c) = (&a[..m * k], &b[..k * n], &mut c[..m * n]);
                 dense::<8>(a, Multipliers::rows_of(k), b, c, (m, n));
             } else {
-                super::matmul_nn_acc_blocked::<24>(a, b, c, m, k, n);
+                super::avx512::matmul_nn_acc(a, b, c, m, k, n);
             }
         }
         // SAFETY: only called once `is_x86_feature_detected!("avx512f")` has said yes.
         unsafe { compiled(a, b, c, m, k, n) }
+    }
+
+    /// [`super::try_layer`] with AVX-512, `b` already transposed (k x n).
+    #[allow(unsafe_code)]
+    pub(super) fn layer_avx512(
+        a: &[f64],
+        b: &[f64],
+        bias: &[f64],
+        relu: bool,
+        c: &mut [f64],
+        m: usize,
+    ) {
+        // SAFETY: only called once `is_x86_feature_detected!("avx512f")` has said yes.
+        unsafe { super::avx512::layer(a, b, bias, relu, c, m) }
     }
 
     /// [`super::matmul_tn_acc`] with AVX-512's registers, dense or gathered as above.
@@ -216,7 +256,7 @@ mod x86 {
                 let (a, b, c) = (&a[..m * k], &b[..m * n], &mut c[..k * n]);
                 dense::<8>(a, Multipliers::columns_of(m, k), b, c, (k, n));
             } else {
-                super::matmul_tn_acc_blocked::<24>(a, b, c, (m, k, n));
+                super::avx512::matmul_tn_acc(a, b, c, (m, k, n));
             }
         }
         // SAFETY: only called once `is_x86_feature_detected!("avx512f")` has said yes.
@@ -616,5 +656,45 @@ mod tests {
         let mut c = [0.0; 16];
         matmul_nn_acc(&a, &b, &mut c, 1, 2, 16);
         assert!(c.iter().all(|v| v.to_bits() == 0));
+    }
+
+    #[test]
+    fn a_layer_in_one_pass_gives_the_bits_of_its_steps() {
+        let mut rng = Pcg64::seed_from_u64(9);
+        let mut scratch = Vec::new();
+        let mut fused_any = false;
+        for (m, k, n) in [
+            (64, 24, 48),
+            (64, 48, 2),
+            (64, 4, 24),
+            (9, 5, 5),
+            (13, 64, 21),
+            (8, 33, 50),
+        ] {
+            for relu in [false, true] {
+                let mut a = sample(&mut rng, m, k, 0.5);
+                a[k + 1] = f64::NAN;
+                let w = sample(&mut rng, n, k, 0.0);
+                let bias = sample(&mut rng, 1, n, 0.2);
+                let mut steps = alloc::vec![0.0; m * n];
+                matmul_nt_transposed(&a, &w, &mut steps, (m, k, n), &mut scratch);
+                for row in steps.chunks_exact_mut(n) {
+                    for (y, b) in row.iter_mut().zip(&bias) {
+                        let pre = *y + b;
+                        *y = if relu && pre <= 0.0 { 0.0 } else { pre };
+                    }
+                }
+                let mut fused = sample(&mut rng, m, n, 0.0);
+                let shape = (m, k, n);
+                if try_layer(&a, &w, &bias, relu, &mut fused, shape, &mut scratch) {
+                    assert!(same_bits(&fused, &steps), "{m}x{k}x{n} relu {relu}");
+                    fused_any = true;
+                }
+            }
+        }
+        // Where the processor has the one-pass kernel, the test must have run it.
+        #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
+        assert_eq!(fused_any, std::is_x86_feature_detected!("avx512f"));
+        let _ = fused_any;
     }
 }

@@ -5,6 +5,7 @@
 //! for bit, in fewer passes over the batch and with no nodes in between: those passes, and
 //! zeroing the gradients of the nodes in between, took about a fifth of an update.
 
+use crate::nn::kernels;
 use crate::nn::lanes::{F64x2, by_pairs};
 use crate::nn::ops::elementwise::{keep_where, passes_relu};
 use crate::nn::ops::matmul;
@@ -43,8 +44,21 @@ pub(crate) fn forward(
     out: &mut Matrix,
     scratch: &mut Vec<f64>,
 ) {
+    let shape = (x.rows(), x.cols(), w.rows());
+    let relu = activation == Activation::Relu;
+    let (values, bias) = (x.as_slice(), b.as_slice());
+    if kernels::try_layer(
+        values,
+        w.as_slice(),
+        bias,
+        relu,
+        out.as_mut_slice(),
+        shape,
+        scratch,
+    ) {
+        return;
+    }
     matmul::forward_nt(x, w, out, scratch);
-    let bias = b.as_slice();
     if bias.is_empty() {
         return;
     }

@@ -89,6 +89,45 @@ pub(crate) fn try_layer(
     false
 }
 
+/// A layer's gradient before its activation from the output's gradient `g` and the output `y`
+/// (m x n): `masked` = g where y passed the ReLU (or all of g, if `!relu`), and `bias_grad` +=
+/// the column sums of `masked`, in one pass, where a kernel for that exists on this processor
+/// (AVX-512, n a multiple of 8). Otherwise it returns false and writes nothing.
+pub(crate) fn try_pre_activation_grads(
+    (g, y): (&[f64], &[f64]),
+    relu: bool,
+    masked: &mut [f64],
+    bias_grad: Option<&mut [f64]>,
+    (m, n): (usize, usize),
+) -> bool {
+    #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
+    if n % 8 == 0 && std::is_x86_feature_detected!("avx512f") {
+        x86::pre_activation_grads_avx512((g, y), relu, masked, bias_grad, (m, n));
+        return true;
+    }
+    let _ = ((g, y), relu, masked, bias_grad, (m, n));
+    false
+}
+
+/// A layer's input and weight gradients, `grad_x += dz · w` and `grad_w += dzᵀ · x` (`dz` m x
+/// n, `w` n x k, `x` m x k), computed together where a kernel for that exists on this
+/// processor (AVX-512, n <= 64, 4 < k <= 24, at least 8 rows): the same bits as the two
+/// products one after the other. Otherwise it returns false and writes nothing.
+pub(crate) fn try_layer_grads(
+    dz: &[f64],
+    (w, x): (&[f64], &[f64]),
+    (grad_x, grad_w): (&mut [f64], &mut [f64]),
+    (m, n, k): (usize, usize, usize),
+) -> bool {
+    #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
+    if m >= 8 && n <= 64 && k > 4 && k <= 24 && std::is_x86_feature_detected!("avx512f") {
+        x86::layer_grads_avx512(dz, (w, x), (grad_x, grad_w), (m, n, k));
+        return true;
+    }
+    let _ = (dz, (w, x), (grad_x, grad_w), (m, n, k));
+    false
+}
+
 /// `c += aᵀ · b`, with `a` m x k, `b` m x n and `c` k x n (a weight gradient `dYᵀ · X`), by the
 /// batch rule. Row p of `c` gathers the nonzero entries of column p of `a` where they lie, so
 /// `a` needs no transposed copy.
@@ -240,6 +279,31 @@ mod x86 {
     ) {
         // SAFETY: only called once `is_x86_feature_detected!("avx512f")` has said yes.
         unsafe { super::avx512::layer(a, b, bias, relu, c, m) }
+    }
+
+    /// [`super::try_layer_grads`] with AVX-512.
+    #[allow(unsafe_code)]
+    pub(super) fn layer_grads_avx512(
+        dz: &[f64],
+        inputs: (&[f64], &[f64]),
+        grads: (&mut [f64], &mut [f64]),
+        shape: (usize, usize, usize),
+    ) {
+        // SAFETY: only called once `is_x86_feature_detected!("avx512f")` has said yes.
+        unsafe { super::avx512::layer_grads(dz, inputs, grads, shape) }
+    }
+
+    /// [`super::try_pre_activation_grads`] with AVX-512.
+    #[allow(unsafe_code)]
+    pub(super) fn pre_activation_grads_avx512(
+        (g, y): (&[f64], &[f64]),
+        relu: bool,
+        masked: &mut [f64],
+        bias_grad: Option<&mut [f64]>,
+        shape: (usize, usize),
+    ) {
+        // SAFETY: only called once `is_x86_feature_detected!("avx512f")` has said yes.
+        unsafe { super::avx512::pre_activation_grads((g, y), relu, masked, bias_grad, shape) }
     }
 
     /// [`super::matmul_tn_acc`] with AVX-512's registers, dense or gathered as above.
@@ -656,6 +720,72 @@ mod tests {
         let mut c = [0.0; 16];
         matmul_nn_acc(&a, &b, &mut c, 1, 2, 16);
         assert!(c.iter().all(|v| v.to_bits() == 0));
+    }
+
+    #[test]
+    fn both_gradients_at_once_give_the_bits_of_each_alone() {
+        let mut rng = Pcg64::seed_from_u64(10);
+        let mut fused_any = false;
+        for (m, n, k) in [
+            (64, 48, 24),
+            (64, 48, 8),
+            (9, 64, 5),
+            (16, 2, 17),
+            (8, 7, 23),
+        ] {
+            let dz = sample(&mut rng, m, n, 0.5);
+            let (w, x) = (sample(&mut rng, n, k, 0.0), sample(&mut rng, m, k, 0.4));
+            let (start_x, start_w) = (sample(&mut rng, m, k, 0.0), sample(&mut rng, n, k, 0.0));
+            let (mut plain_x, mut plain_w) = (start_x.clone(), start_w.clone());
+            plain_nn_acc(&dz, &w, &mut plain_x, m, n, k);
+            let mut dz_t = Vec::new();
+            transpose_into(&dz, m, n, &mut dz_t);
+            plain_nn_acc(&dz_t, &x, &mut plain_w, n, m, k);
+            let (mut grad_x, mut grad_w) = (start_x, start_w);
+            let grads = (grad_x.as_mut_slice(), grad_w.as_mut_slice());
+            if try_layer_grads(&dz, (&w, &x), grads, (m, n, k)) {
+                assert!(same_bits(&grad_x, &plain_x), "dx {m}x{n}x{k}");
+                assert!(same_bits(&grad_w, &plain_w), "dw {m}x{n}x{k}");
+                fused_any = true;
+            }
+        }
+        #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
+        assert_eq!(fused_any, std::is_x86_feature_detected!("avx512f"));
+        let _ = fused_any;
+    }
+
+    #[test]
+    fn the_masked_gradient_and_its_bias_sums_come_from_one_pass() {
+        let mut rng = Pcg64::seed_from_u64(11);
+        let mut fused_any = false;
+        for (m, n, relu) in [
+            (64, 48, true),
+            (64, 24, true),
+            (5, 8, true),
+            (64, 16, false),
+        ] {
+            let g = sample(&mut rng, m, n, 0.1);
+            let mut y = sample(&mut rng, m, n, 0.2);
+            y[3] = f64::NAN;
+            y[4] = -0.0;
+            let start = sample(&mut rng, 1, n, 0.0);
+            let mut plain = alloc::vec![0.0; m * n];
+            let mut plain_sums = start.clone();
+            for (at, value) in plain.iter_mut().enumerate() {
+                *value = if relu && y[at] <= 0.0 { 0.0 } else { g[at] };
+                plain_sums[at % n] += *value;
+            }
+            let (mut masked, mut sums) = (sample(&mut rng, m, n, 0.0), start);
+            let bias = Some(sums.as_mut_slice());
+            if try_pre_activation_grads((&g, &y), relu, &mut masked, bias, (m, n)) {
+                assert!(same_bits(&masked, &plain), "{m}x{n}");
+                assert!(same_bits(&sums, &plain_sums), "sums {m}x{n}");
+                fused_any = true;
+            }
+        }
+        #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
+        assert_eq!(fused_any, std::is_x86_feature_detected!("avx512f"));
+        let _ = fused_any;
     }
 
     #[test]

@@ -312,6 +312,19 @@ impl Tape {
                     activation,
                 } => {
                     let out = &values[i];
+                    // (A node that is two of the inputs, as a 1 x 1 "layer" can be, takes
+                    // the steps one at a time below.)
+                    if let Ok([gx, gw, gb]) = lower.get_disjoint_mut([x, w, b]) {
+                        let grads = [
+                            need[x].then_some(gx),
+                            need[w].then_some(gw),
+                            need[b].then_some(gb),
+                        ];
+                        let (inputs, masked) = ((&values[x], &values[w]), &mut self.masked_grad);
+                        if layer::try_backward(g, out, inputs, activation, grads, masked) {
+                            continue;
+                        }
+                    }
                     let dpre =
                         layer::pre_activation_grad(g, out, activation, &mut self.masked_grad);
                     if need[x] {

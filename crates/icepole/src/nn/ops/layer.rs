@@ -100,6 +100,48 @@ pub(crate) fn pre_activation_grad<'a>(
     }
 }
 
+/// The whole backward pass, where one pass can prepare the gradient before the activation
+/// and the bias gradient (see [`kernels::try_pre_activation_grads`]): then dx += dpre · W and
+/// dW += dpreᵀ · x, each for the gradients given. The bits are those of the steps below.
+/// Returns false, with nothing written, where that pass does not apply.
+pub(crate) fn try_backward(
+    grad: &Matrix,
+    out: &Matrix,
+    (x, w): (&Matrix, &Matrix),
+    activation: Activation,
+    [grad_x, grad_w, grad_b]: [Option<&mut Matrix>; 3],
+    masked: &mut Matrix,
+) -> bool {
+    let (m, n) = grad.shape();
+    masked.reshape_for_overwrite(m, n);
+    let relu = activation == Activation::Relu;
+    let (g, y) = (grad.as_slice(), out.as_slice());
+    let bias = grad_b.map(Matrix::as_mut_slice);
+    if !kernels::try_pre_activation_grads((g, y), relu, masked.as_mut_slice(), bias, (m, n)) {
+        return false;
+    }
+    match (grad_x, grad_w) {
+        (Some(grad_x), Some(grad_w)) => {
+            let shape = (m, n, x.cols());
+            let (inputs, dz) = ((w.as_slice(), x.as_slice()), masked.as_slice());
+            let grads = (grad_x.as_mut_slice(), grad_w.as_mut_slice());
+            if !kernels::try_layer_grads(dz, inputs, grads, shape) {
+                backward_x(masked, w, grad_x);
+                backward_w(masked, x, grad_w);
+            }
+        }
+        (grad_x, grad_w) => {
+            if let Some(grad_x) = grad_x {
+                backward_x(masked, w, grad_x);
+            }
+            if let Some(grad_w) = grad_w {
+                backward_w(masked, x, grad_w);
+            }
+        }
+    }
+    true
+}
+
 /// dx += dpre · W.
 pub(crate) fn backward_x(dpre: &Matrix, w: &Matrix, grad_x: &mut Matrix) {
     matmul::backward_nt_left(dpre, w, grad_x);

@@ -67,8 +67,9 @@ pub(crate) fn matmul_nt_transposed(
 }
 
 /// `c = act(a · bᵀ + bias)` (a layer's output, `b` its n x k weights) in one pass, where a
-/// kernel for that exists on this processor (AVX-512, for 4 < k <= 64 and n > 4, with at least
-/// 8 rows); `relu` picks the activation. Otherwise it returns false and leaves `c` as it was,
+/// kernel for that exists on this processor (AVX-512, for k <= 64 and n > 4, with at least 8
+/// rows; two outputs, as a Q-network's last layer has, run faster in steps); `relu` picks the
+/// activation. Otherwise it returns false and leaves `c` as it was,
 /// for the caller to compute in steps. The bits are those of the steps either way.
 pub(crate) fn try_layer(
     a: &[f64],
@@ -80,7 +81,7 @@ pub(crate) fn try_layer(
     scratch: &mut Vec<f64>,
 ) -> bool {
     #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
-    if m >= 8 && k > 4 && k <= 64 && n > 4 && std::is_x86_feature_detected!("avx512f") {
+    if m >= 8 && k <= 64 && n > 4 && std::is_x86_feature_detected!("avx512f") {
         transpose_into(b, n, k, scratch);
         x86::layer_avx512(a, scratch, bias, relu, c, m);
         return true;

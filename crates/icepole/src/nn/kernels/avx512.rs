@@ -134,14 +134,16 @@ pub(super) fn layer(a: &[f64], b: &[f64], bias: &[f64], relu: bool, c: &mut [f64
     rows_times(a, b, c, (m, k, n), Ends::Layer { bias, relu });
 }
 
-/// The rows of `a · b` into `c` as `ends` says. Outputs at most 24 wide go two rows at a time,
-/// so that twice as many sums are in flight: three registers of sums, each waiting on its
-/// last add, would otherwise keep the adders idle.
+/// The rows of `a · b` into `c` as `ends` says. Outputs up to 48 wide go two rows at a time:
+/// twice as many sums are in flight (three registers of sums, each waiting on its last add,
+/// would keep the adders idle), and each row's fixed costs (its gathering, the end of its
+/// loop) overlap the other row's work. Measured on the 24 -> 48 layer: 23.8 -> 22.4 us per
+/// update (median of 12 interleaved A/B runs).
 #[target_feature(enable = "avx512f")]
 fn rows_times(a: &[f64], b: &[f64], c: &mut [f64], (m, k, n): Shape, ends: Ends<'_>) {
     let mut terms = Terms::new();
     let mut paired = 0;
-    if n <= 3 * LANES && k <= GATHER {
+    if n <= BLOCK * LANES && k <= GATHER {
         paired = m / 2 * 2;
         let mut other = Terms::new();
         let c_pairs = c[..paired * n].chunks_exact_mut(2 * n);
@@ -151,6 +153,9 @@ fn rows_times(a: &[f64], b: &[f64], c: &mut [f64], (m, k, n): Shape, ends: Ends<
             terms.gather(a0, 0, n);
             other.gather(a1, 0, n);
             match n.div_ceil(LANES) {
+                6 => sum_pair::<6>([&terms, &other], b, [c0, c1], ends),
+                5 => sum_pair::<5>([&terms, &other], b, [c0, c1], ends),
+                4 => sum_pair::<4>([&terms, &other], b, [c0, c1], ends),
                 3 => sum_pair::<3>([&terms, &other], b, [c0, c1], ends),
                 2 => sum_pair::<2>([&terms, &other], b, [c0, c1], ends),
                 _ => sum_pair::<1>([&terms, &other], b, [c0, c1], ends),

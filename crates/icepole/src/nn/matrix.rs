@@ -93,17 +93,19 @@ impl Matrix {
     /// Whether every element is finite.
     pub fn is_finite(&self) -> bool {
         // x · 0 is ±0 for a finite x and NaN for anything else, so the sum is 0 exactly when
-        // every element is finite. With no early exit the loop runs two lanes at a time: the
-        // short-circuiting check took 4.6 us of a 90 us update in wasm.
-        let mut pairs = self.data.chunks_exact(2);
-        let mut sum = F64x2::splat(0.0);
-        for pair in pairs.by_ref() {
-            let x = F64x2::load(pair);
-            sum = sum + x * F64x2::splat(0.0);
+        // every element is finite, in whatever order it is added. With no early exit the loop
+        // runs two lanes at a time: the short-circuiting check took 4.6 us of a 90 us update
+        // in wasm. Four sums side by side, as one would wait on each add.
+        let mut quads = self.data.chunks_exact(8);
+        let mut sums = [F64x2::splat(0.0); 4];
+        for quad in quads.by_ref() {
+            for (sum, pair) in sums.iter_mut().zip(quad.chunks_exact(2)) {
+                *sum = sum.add_product(F64x2::load(pair), F64x2::splat(0.0));
+            }
         }
-        let rest: f64 = pairs.remainder().iter().map(|&x| x * 0.0).sum();
+        let rest: f64 = quads.remainder().iter().map(|&x| x * 0.0).sum();
         let mut lanes = [0.0; 2];
-        sum.store(&mut lanes);
+        ((sums[0] + sums[1]) + (sums[2] + sums[3])).store(&mut lanes);
         lanes[0] + lanes[1] + rest == 0.0
     }
 
@@ -160,7 +162,7 @@ mod tests {
 
     #[test]
     fn is_finite_finds_any_infinity_or_nan_in_any_lane() {
-        for len in [1, 2, 5, 8] {
+        for len in [1, 2, 5, 8, 9, 19] {
             let finite = Matrix::from_fn(1, len, |_, c| {
                 [f64::MAX, -f64::MAX, 0.0, -0.0, 1e-310][c % 5]
             });

@@ -723,6 +723,14 @@ mod tests {
         assert!(c.iter().all(|v| v.to_bits() == 0));
     }
 
+    /// A kernel tried only where the processor has it must have run where it does, or the test
+    /// that tries it checked nothing.
+    fn assert_ran_where_available(ran: bool) {
+        #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
+        assert_eq!(ran, std::is_x86_feature_detected!("avx512f"));
+        let _ = ran;
+    }
+
     #[test]
     fn both_gradients_at_once_give_the_bits_of_each_alone() {
         let mut rng = Pcg64::seed_from_u64(10);
@@ -750,9 +758,7 @@ mod tests {
                 fused_any = true;
             }
         }
-        #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
-        assert_eq!(fused_any, std::is_x86_feature_detected!("avx512f"));
-        let _ = fused_any;
+        assert_ran_where_available(fused_any);
     }
 
     #[test]
@@ -784,9 +790,7 @@ mod tests {
                 fused_any = true;
             }
         }
-        #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
-        assert_eq!(fused_any, std::is_x86_feature_detected!("avx512f"));
-        let _ = fused_any;
+        assert_ran_where_available(fused_any);
     }
 
     #[test]
@@ -823,9 +827,6 @@ mod tests {
                 }
             }
         }
-        // Where the processor has the one-pass kernel, the test must have run it.
-        #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
-        assert_eq!(fused_any, std::is_x86_feature_detected!("avx512f"));
-        let _ = fused_any;
+        assert_ran_where_available(fused_any);
     }
 }

@@ -30,6 +30,39 @@ const LANES: usize = 8;
 /// hide the adder's latency, with room left for the operands.
 const BLOCK: usize = 6;
 
+/// `$call` with the const `$v` = `$registers` (1 to 6, the registers a block of columns
+/// takes): one match, so that every kernel is compiled for each block size it can meet.
+macro_rules! for_registers {
+    ($registers:expr, $v:ident => $call:expr) => {
+        match $registers {
+            6 => {
+                const $v: usize = 6;
+                $call
+            }
+            5 => {
+                const $v: usize = 5;
+                $call
+            }
+            4 => {
+                const $v: usize = 4;
+                $call
+            }
+            3 => {
+                const $v: usize = 3;
+                $call
+            }
+            2 => {
+                const $v: usize = 2;
+                $call
+            }
+            _ => {
+                const $v: usize = 1;
+                $call
+            }
+        }
+    };
+}
+
 /// A part of a row's nonzero multipliers, in order, each with the offset (in `f64`s) of the row
 /// it multiplies. The arrays have a register's worth of room past [`GATHER`], because each
 /// packed register is stored whole.
@@ -152,14 +185,8 @@ fn rows_times(a: &[f64], b: &[f64], c: &mut [f64], (m, k, n): Shape, ends: Ends<
             let (c0, c1) = c_pair.split_at_mut(n);
             terms.gather(a0, 0, n);
             other.gather(a1, 0, n);
-            match n.div_ceil(LANES) {
-                6 => sum_pair::<6>([&terms, &other], b, [c0, c1], ends),
-                5 => sum_pair::<5>([&terms, &other], b, [c0, c1], ends),
-                4 => sum_pair::<4>([&terms, &other], b, [c0, c1], ends),
-                3 => sum_pair::<3>([&terms, &other], b, [c0, c1], ends),
-                2 => sum_pair::<2>([&terms, &other], b, [c0, c1], ends),
-                _ => sum_pair::<1>([&terms, &other], b, [c0, c1], ends),
-            }
+            let rows = ([&terms, &other], [c0, c1]);
+            for_registers!(n.div_ceil(LANES), V => sum_pair::<V>(rows.0, b, rows.1, ends));
         }
     }
     let c_rows = c[paired * n..].chunks_exact_mut(n);
@@ -274,11 +301,9 @@ pub(super) fn layer_grads(
     (m, n, k): Shape,
 ) {
     assert!(n <= GATHER && k <= 3 * LANES);
-    match k.div_ceil(LANES) {
-        0 => {}
-        1 => grads_block::<1>(dz, (w, x), (grad_x, grad_w), (m, n, k)),
-        2 => grads_block::<2>(dz, (w, x), (grad_x, grad_w), (m, n, k)),
-        _ => grads_block::<3>(dz, (w, x), (grad_x, grad_w), (m, n, k)),
+    if k > 0 {
+        let (inputs, grads) = ((w, x), (grad_x, grad_w));
+        for_registers!(k.div_ceil(LANES), V => grads_block::<V>(dz, inputs, grads, (m, n, k)));
     }
 }
 
@@ -338,14 +363,7 @@ fn sum_into_row(
     width: usize,
     ends: Ends<'_>,
 ) {
-    match width.div_ceil(LANES) {
-        6 => sum_block::<6>(terms, b, c_row, j, width, ends),
-        5 => sum_block::<5>(terms, b, c_row, j, width, ends),
-        4 => sum_block::<4>(terms, b, c_row, j, width, ends),
-        3 => sum_block::<3>(terms, b, c_row, j, width, ends),
-        2 => sum_block::<2>(terms, b, c_row, j, width, ends),
-        _ => sum_block::<1>(terms, b, c_row, j, width, ends),
-    }
+    for_registers!(width.div_ceil(LANES), V => sum_block::<V>(terms, b, c_row, j, width, ends))
 }
 
 /// [`sum_into_row`] for a block of V registers.
@@ -377,14 +395,7 @@ fn sum_block<const V: usize>(
 /// `c[offset + j..][..width] += s · b_row[j..j + width]` for each term (s, offset).
 #[target_feature(enable = "avx512f")]
 fn add_into_rows(terms: &Terms, b_row: &[f64], c: &mut [f64], j: usize, width: usize) {
-    match width.div_ceil(LANES) {
-        6 => add_block::<6>(terms, b_row, c, j, width),
-        5 => add_block::<5>(terms, b_row, c, j, width),
-        4 => add_block::<4>(terms, b_row, c, j, width),
-        3 => add_block::<3>(terms, b_row, c, j, width),
-        2 => add_block::<2>(terms, b_row, c, j, width),
-        _ => add_block::<1>(terms, b_row, c, j, width),
-    }
+    for_registers!(width.div_ceil(LANES), V => add_block::<V>(terms, b_row, c, j, width))
 }
 
 /// [`add_into_rows`] for a block of V registers.

@@ -15,7 +15,7 @@
 //! The dot product behind `matmul_nt` (single states, for acting) keeps four partial sums, a
 //! different order from the batch rule, well inside 1e-12 of PyTorch's results at these sizes.
 
-use super::lanes::F64x2;
+use super::lanes::{F64x2, by_pairs};
 use alloc::vec::Vec;
 
 #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
@@ -111,22 +111,69 @@ pub(crate) fn try_pre_activation_grads(
 }
 
 /// A layer's input and weight gradients, `grad_x += dz · w` and `grad_w += dzᵀ · x` (`dz` m x
-/// n, `w` n x k, `x` m x k), computed together where a kernel for that exists on this
-/// processor (AVX-512, n <= 64, 4 < k <= 24, at least 8 rows): the same bits as the two
-/// products one after the other. Otherwise it returns false and writes nothing.
+/// n, `w` n x k, `x` m x k), computed together where that pays (at least 8 rows and k > 4;
+/// on x86-64 only with AVX-512, for n <= 64 and k <= 24): the same bits as the two products
+/// one after the other. Otherwise it returns false and writes nothing.
 pub(crate) fn try_layer_grads(
     dz: &[f64],
     (w, x): (&[f64], &[f64]),
     (grad_x, grad_w): (&mut [f64], &mut [f64]),
     (m, n, k): (usize, usize, usize),
 ) -> bool {
-    #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
-    if m >= 8 && n <= 64 && k > 4 && k <= 24 && std::is_x86_feature_detected!("avx512f") {
-        x86::layer_grads_avx512(dz, (w, x), (grad_x, grad_w), (m, n, k));
-        return true;
+    if m < 8 || k <= 4 {
+        return false;
     }
-    let _ = (dz, (w, x), (grad_x, grad_w), (m, n, k));
-    false
+    #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
+    {
+        if n <= 64 && k <= 24 && std::is_x86_feature_detected!("avx512f") {
+            x86::layer_grads_avx512(dz, (w, x), (grad_x, grad_w), (m, n, k));
+            return true;
+        }
+        // The AVX and SSE2 loops, tuned one product at a time, stay as they are.
+        let _ = (dz, (w, x), (grad_x, grad_w));
+        false
+    }
+    #[cfg(not(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx"))))]
+    {
+        layer_grads_blocked::<WIDEST_PAIRS>(dz, (w, x), (grad_x, grad_w), (m, n, k));
+        true
+    }
+}
+
+/// [`try_layer_grads`] in two lanes (wasm's simd128 among them): each row's nonzero entries of
+/// `dz` are gathered once, for the row's input gradient (as [`matmul_nn_acc`] adds them) and
+/// for the rows of `grad_w` they touch, into which the row of `x` is added. That reads `dz`
+/// by rows, where [`matmul_tn_acc`] gathers its columns.
+// On x86-64 with std only the tests call it (the processor there gets its own kernels).
+#[cfg_attr(
+    all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")),
+    allow(dead_code)
+)]
+#[inline(always)]
+fn layer_grads_blocked<const WIDEST: usize>(
+    dz: &[f64],
+    (w, x): (&[f64], &[f64]),
+    (grad_x, grad_w): (&mut [f64], &mut [f64]),
+    (m, n, k): (usize, usize, usize),
+) {
+    let (dz, w, x) = (&dz[..m * n], &w[..n * k], &x[..m * k]);
+    let (grad_x, grad_w) = (&mut grad_x[..m * k], &mut grad_w[..n * k]);
+    if n == 0 || k == 0 {
+        return;
+    }
+    let mut terms = [(0.0, 0); GATHER];
+    let rows = dz.chunks_exact(n).zip(x.chunks_exact(k));
+    for ((dz_row, x_row), grad_x_row) in rows.zip(grad_x.chunks_exact_mut(k)) {
+        for (chunk, part) in dz_row.chunks(GATHER).enumerate() {
+            let terms = gather_nonzero(part, chunk * GATHER, k, &mut terms);
+            accumulate_row::<WIDEST>(terms, w, grad_x_row);
+            for &(s, offset) in terms {
+                let pair = F64x2::splat(s);
+                let (add_pair, add_one) = (|g: F64x2, x| g.add_product(pair, x), |g, x| g + s * x);
+                by_pairs(&mut grad_w[offset..offset + k], x_row, add_pair, add_one);
+            }
+        }
+    }
 }
 
 /// `c += aᵀ · b`, with `a` m x k, `b` m x n and `c` k x n (a weight gradient `dYᵀ · X`), by the
@@ -378,15 +425,27 @@ fn wide_row<const WIDEST: usize>(
 ) {
     let n = c_row.len();
     for (chunk, a_part) in a_row.chunks(GATHER).enumerate() {
-        // Branch-free gathering of (multiplier, offset of its row of b): a ReLU's zeros fall
-        // at random, which no branch predicts.
-        let mut len = 0;
-        for (q, &s) in a_part.iter().enumerate() {
-            terms[len] = (s, (chunk * GATHER + q) * n);
-            len += usize::from(s != 0.0);
-        }
-        accumulate_row::<WIDEST>(&terms[..len], b, c_row);
+        let terms = gather_nonzero(a_part, chunk * GATHER, n, terms);
+        accumulate_row::<WIDEST>(terms, b, c_row);
     }
+}
+
+/// The nonzero entries of `part` (at most [`GATHER`]) as (multiplier, offset), entry q with
+/// offset `(first + q) · stride`, in order.
+#[inline(always)]
+fn gather_nonzero<'a>(
+    part: &[f64],
+    first: usize,
+    stride: usize,
+    terms: &'a mut [(f64, usize); GATHER],
+) -> &'a [(f64, usize)] {
+    // Branch-free: a ReLU's zeros fall at random, which no branch predicts.
+    let mut len = 0;
+    for (q, &s) in part.iter().enumerate() {
+        terms[len] = (s, (first + q) * stride);
+        len += usize::from(s != 0.0);
+    }
+    &terms[..len]
 }
 
 /// For each `PAIRS => call` in turn, `call` on as many blocks of 2·PAIRS columns as still fit
@@ -750,6 +809,11 @@ mod tests {
             let mut dz_t = Vec::new();
             transpose_into(&dz, m, n, &mut dz_t);
             plain_nn_acc(&dz_t, &x, &mut plain_w, n, m, k);
+            let (mut portable_x, mut portable_w) = (start_x.clone(), start_w.clone());
+            let grads = (portable_x.as_mut_slice(), portable_w.as_mut_slice());
+            layer_grads_blocked::<8>(&dz, (&w, &x), grads, (m, n, k));
+            assert!(same_bits(&portable_x, &plain_x), "portable dx {m}x{n}x{k}");
+            assert!(same_bits(&portable_w, &plain_w), "portable dw {m}x{n}x{k}");
             let (mut grad_x, mut grad_w) = (start_x, start_w);
             let grads = (grad_x.as_mut_slice(), grad_w.as_mut_slice());
             if try_layer_grads(&dz, (&w, &x), grads, (m, n, k)) {

@@ -83,7 +83,7 @@ pub(crate) fn try_layer(
     #[cfg(all(feature = "std", target_arch = "x86_64", not(target_feature = "avx")))]
     if m >= 8 && k <= 64 && n > 4 && std::is_x86_feature_detected!("avx512f") {
         transpose_into(b, n, k, scratch);
-        x86::layer_avx512(a, scratch, bias, relu, c, m);
+        x86::layer_avx512(a, scratch, (bias, relu), c, (m, k, n));
         return true;
     }
     let _ = (a, b, bias, relu, c, (m, k, n), scratch);
@@ -320,13 +320,12 @@ mod x86 {
     pub(super) fn layer_avx512(
         a: &[f64],
         b: &[f64],
-        bias: &[f64],
-        relu: bool,
+        activation: (&[f64], bool),
         c: &mut [f64],
-        m: usize,
+        shape: (usize, usize, usize),
     ) {
         // SAFETY: only called once `is_x86_feature_detected!("avx512f")` has said yes.
-        unsafe { super::avx512::layer(a, b, bias, relu, c, m) }
+        unsafe { super::avx512::layer(a, b, activation, c, shape) }
     }
 
     /// [`super::try_layer_grads`] with AVX-512.

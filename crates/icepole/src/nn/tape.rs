@@ -321,9 +321,8 @@ impl Tape {
                             need[b].then_some(gb),
                         ];
                         let (inputs, masked) = ((&values[x], &values[w]), &mut self.masked_grad);
-                        if layer::try_backward(g, out, inputs, activation, grads, masked) {
-                            continue;
-                        }
+                        layer::backward(g, out, inputs, activation, grads, masked);
+                        continue;
                     }
                     let dpre =
                         layer::pre_activation_grad(g, out, activation, &mut self.masked_grad);

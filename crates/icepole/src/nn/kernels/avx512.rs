@@ -156,10 +156,14 @@ pub(super) fn matmul_nn_acc(a: &[f64], b: &[f64], c: &mut [f64], m: usize, k: us
 /// sums never leaving the registers in between. `relu` picks max(·, 0) (NaN kept) as the
 /// activation, else none. `k` must be at most 64, so that each row is one gathering.
 #[target_feature(enable = "avx512f")]
-pub(super) fn layer(a: &[f64], b: &[f64], bias: &[f64], relu: bool, c: &mut [f64], m: usize) {
-    let n = bias.len();
-    let k = b.len() / n.max(1);
-    let (a, b, c) = (&a[..m * k], &b[..k * n], &mut c[..m * n]);
+pub(super) fn layer(
+    a: &[f64],
+    b: &[f64],
+    (bias, relu): (&[f64], bool),
+    c: &mut [f64],
+    (m, k, n): Shape,
+) {
+    let (a, b, c, bias) = (&a[..m * k], &b[..k * n], &mut c[..m * n], &bias[..n]);
     assert!(k <= GATHER);
     if n == 0 {
         return;
@@ -191,10 +195,9 @@ fn rows_times(a: &[f64], b: &[f64], c: &mut [f64], (m, k, n): Shape, ends: Ends<
     }
     let c_rows = c[paired * n..].chunks_exact_mut(n);
     for (a_row, c_row) in a[paired * k..].chunks_exact(k).zip(c_rows) {
+        // (Ends::Layer comes only with k <= 64: one gathering, whose sums are the whole row's.)
         for (chunk, part) in a_row.chunks(GATHER).enumerate() {
             terms.gather(part, chunk * GATHER, n);
-            // Only a single gathering (k <= 64) ever takes Ends::Layer.
-            let ends = if chunk == 0 { ends } else { Ends::Accumulate };
             for_column_blocks(n, |j, width| sum_into_row(&terms, b, c_row, j, width, ends));
         }
     }

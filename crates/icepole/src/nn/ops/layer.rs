@@ -100,46 +100,49 @@ pub(crate) fn pre_activation_grad<'a>(
     }
 }
 
-/// The whole backward pass, where one pass can prepare the gradient before the activation
-/// and the bias gradient (see [`kernels::try_pre_activation_grads`]): then dx += dpre · W and
-/// dW += dpreᵀ · x, each for the gradients given. The bits are those of the steps below.
-/// Returns false, with nothing written, where that pass does not apply.
-pub(crate) fn try_backward(
+/// The whole backward pass, for the gradients given: dx += dpre · W, dW += dpreᵀ · x and db +=
+/// the column sums of dpre, dpre being the gradient before the activation. Where a kernel can
+/// (see [`kernels`]), one pass masks the gradient and sums the bias gradient, and one gathering
+/// serves both products; otherwise the steps below run one by one. The bits are the same.
+pub(crate) fn backward(
     grad: &Matrix,
     out: &Matrix,
     (x, w): (&Matrix, &Matrix),
     activation: Activation,
-    [grad_x, grad_w, grad_b]: [Option<&mut Matrix>; 3],
+    [mut grad_x, mut grad_w, mut grad_b]: [Option<&mut Matrix>; 3],
     masked: &mut Matrix,
-) -> bool {
+) {
     let (m, n) = grad.shape();
-    masked.reshape_for_overwrite(m, n);
     let relu = activation == Activation::Relu;
+    masked.reshape_for_overwrite(m, n);
     let (g, y) = (grad.as_slice(), out.as_slice());
-    let bias = grad_b.map(Matrix::as_mut_slice);
-    if !kernels::try_pre_activation_grads((g, y), relu, masked.as_mut_slice(), bias, (m, n)) {
-        return false;
-    }
-    match (grad_x, grad_w) {
+    let bias = grad_b.as_mut().map(|b| b.as_mut_slice());
+    let one_pass =
+        kernels::try_pre_activation_grads((g, y), relu, masked.as_mut_slice(), bias, (m, n));
+    let dpre = if one_pass {
+        &*masked
+    } else {
+        pre_activation_grad(grad, out, activation, masked)
+    };
+    let both_at_once = match (grad_x.as_deref_mut(), grad_w.as_deref_mut()) {
         (Some(grad_x), Some(grad_w)) => {
-            let shape = (m, n, x.cols());
-            let (inputs, dz) = ((w.as_slice(), x.as_slice()), masked.as_slice());
             let grads = (grad_x.as_mut_slice(), grad_w.as_mut_slice());
-            if !kernels::try_layer_grads(dz, inputs, grads, shape) {
-                backward_x(masked, w, grad_x);
-                backward_w(masked, x, grad_w);
-            }
+            let (inputs, shape) = ((w.as_slice(), x.as_slice()), (m, n, x.cols()));
+            kernels::try_layer_grads(dpre.as_slice(), inputs, grads, shape)
         }
-        (grad_x, grad_w) => {
-            if let Some(grad_x) = grad_x {
-                backward_x(masked, w, grad_x);
-            }
-            if let Some(grad_w) = grad_w {
-                backward_w(masked, x, grad_w);
-            }
+        _ => false,
+    };
+    if !both_at_once {
+        if let Some(grad_x) = grad_x {
+            backward_x(dpre, w, grad_x);
+        }
+        if let Some(grad_w) = grad_w {
+            backward_w(dpre, x, grad_w);
         }
     }
-    true
+    if let (false, Some(grad_b)) = (one_pass, grad_b) {
+        backward_b(dpre, grad_b);
+    }
 }
 
 /// dx += dpre · W.

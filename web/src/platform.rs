@@ -11,3 +11,4 @@ pub mod media;
 pub mod random;
 pub mod storage;
 pub mod url;
+pub mod workers;

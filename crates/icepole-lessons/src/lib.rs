@@ -13,7 +13,8 @@
 //! - [`grid_picture`]: what a FrozenLake canvas shows;
 //! - [`animation`]: turning frame timestamps into simulation steps and time budgets;
 //! - [`stats`]: the summaries the charts plot;
-//! - [`files`]: the formats of saved runs and exported Q-tables.
+//! - [`files`]: the formats of saved runs and exported Q-tables;
+//! - [`jobs`]: training in a worker: the page's requests, the worker's reports, its loop.
 
 pub mod animation;
 pub mod cart_pole;
@@ -21,6 +22,7 @@ pub mod dqn;
 pub mod files;
 pub mod frozen_lake;
 pub mod grid_picture;
+pub mod jobs;
 pub mod mdp;
 pub mod q_learning;
 pub mod settings;

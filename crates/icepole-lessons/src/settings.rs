@@ -37,6 +37,9 @@ pub struct Settings {
     pub dqn: Overrides,
     /// The DQN lesson draws every this many episodes (the lesson's code used 100).
     pub draw_every: u32,
+    /// Whether training may run in Web Workers; `workers=0` makes it run on the page's main
+    /// thread, as it must where workers are unavailable.
+    pub workers: bool,
 }
 
 impl Default for Settings {
@@ -54,6 +57,7 @@ impl Default for Settings {
             recipe: Recipe::Lesson,
             dqn: Overrides::default(),
             draw_every: 10,
+            workers: true,
         }
     }
 }

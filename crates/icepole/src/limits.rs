@@ -66,6 +66,23 @@ pub const RUNS: Limit = Limit {
     max: 1000,
 };
 
+/// Seeds of each DQN recipe the web page trains side by side (seeds `seed`, `seed + 1`, ...):
+/// the lesson compares ten; fifty of each are some 80 s of CPU for the improved recipe, a few
+/// minutes on a two-core machine.
+pub const PAGE_SEEDS: Limit = Limit {
+    name: "the number of seeds per recipe",
+    min: 1,
+    max: 50,
+};
+
+/// Web workers the page trains in at once: one per core the browser reports, up to eight. Each
+/// holds its own copy of the training code and one run (a DQN's replay memory is about 4 MB).
+pub const TRAINING_WORKERS: Limit = Limit {
+    name: "the number of training workers",
+    min: 1,
+    max: 8,
+};
+
 /// The horizon of finite-horizon value iteration, in steps: Gymnasium's time limits are 100
 /// and 200, and one sweep of the largest map is about 50,000 backups.
 pub const HORIZON: Limit = Limit {

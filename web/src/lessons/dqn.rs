@@ -5,6 +5,8 @@ mod files_panel;
 mod form;
 mod lesson;
 mod paint;
+mod seed_charts;
+mod seeds_panel;
 mod stage_handle;
 
 pub use lesson::DqnLesson;

@@ -1,11 +1,12 @@
-//! One DQN run as the page sees it, without Yew: the core's [`DqnTrainer`] built from a
-//! recipe and the learner's overrides, stepped a few environment steps at a time, plus what
-//! the page keeps beside it: per-episode epsilon, loss and replay fill for the charts, the
-//! states of every Nth episode for the replay on the canvas, and the lesson's log lines.
+//! The DQN lesson's run where it trains (a worker, or the page's main thread when there are
+//! no workers): the core's [`DqnTrainer`] built from a recipe and the learner's overrides,
+//! stepped a few environment steps at a time, plus what the page draws beside it: per-episode
+//! epsilon, loss and replay fill for the charts, the states of every Nth episode for the
+//! replay on the canvas, and the lesson's log lines. The page keeps a copy built from its
+//! reports ([`DqnMirror`](super::mirror::DqnMirror)).
 
 use icepole::agents::dqn::DqnTrainer;
-use icepole::env::cart_pole::Push;
-use icepole::nn::{Activations, Matrix, Mlp};
+use icepole::nn::Mlp;
 use icepole::rng::Pcg64;
 use rand_core::SeedableRng;
 
@@ -21,12 +22,7 @@ pub struct DqnSession {
     episode_epsilon: f64,
     recording: Option<(usize, Vec<[f64; 4]>)>,
     drawn: Option<(usize, Vec<[f64; 4]>)>,
-    /// A network loaded from a file or storage, which then replaces the trainer's for
-    /// acting and drawing (the core's trainer cannot take new weights).
-    loaded: Option<Mlp>,
     error: Option<String>,
-    input: Matrix,
-    buffers: Activations,
 }
 
 impl DqnSession {
@@ -52,10 +48,7 @@ impl DqnSession {
             episode_epsilon,
             recording: Some((0, vec![first])),
             drawn: None,
-            loaded: None,
             error: None,
-            input: Matrix::zeros(1, 4),
-            buffers: Activations::default(),
         })
     }
 
@@ -105,10 +98,9 @@ impl DqnSession {
         }
     }
 
-    /// Whether the run is over: solved, out of episodes, stopped by an error, or replaced by
-    /// a loaded network.
+    /// Whether the run is over: solved, out of episodes, or stopped by an error.
     pub fn finished(&self) -> bool {
-        self.trainer.is_finished() || self.error.is_some() || self.loaded.is_some()
+        self.trainer.is_finished() || self.error.is_some()
     }
 
     /// Episodes finished.
@@ -156,65 +148,19 @@ impl DqnSession {
         self.drawn.as_ref().map(|(e, s)| (*e, s.as_slice()))
     }
 
-    /// The network that acts: a loaded one if any, else the one being trained.
+    /// The network being trained.
     pub fn network(&self) -> &Mlp {
-        self.loaded
-            .as_ref()
-            .unwrap_or_else(|| self.trainer.network())
+        self.trainer.network()
     }
 
-    /// Every layer's activations (inputs first, ReLU applied to the hidden ones) for `state`,
-    /// from the core's own forward pass over the network's first 1, 2, ... layers.
-    pub fn activations(&mut self, state: [f64; 4]) -> Vec<Vec<f64>> {
-        let mut columns = vec![state.to_vec()];
-        let layers = self.network().layers().to_vec();
-        for (i, x) in self.input.as_mut_slice().iter_mut().zip(state) {
-            *i = f64::from(x as f32);
-        }
-        for k in 1..=layers.len() {
-            let Ok(prefix) = Mlp::from_layers(layers[..k].to_vec()) else {
-                break;
-            };
-            let Ok(out) = prefix.predict(&self.input, &mut self.buffers) else {
-                break;
-            };
-            let relu = k < layers.len();
-            columns.push(
-                out.as_slice()
-                    .iter()
-                    .map(|&v| if relu { v.max(0.0) } else { v })
-                    .collect(),
-            );
-        }
-        columns
+    /// Environment steps taken.
+    pub fn env_steps(&self) -> u64 {
+        self.trainer.env_steps()
     }
 
-    /// Q(s, .) of the acting network for the physical state `state` (cast to `f32` first,
-    /// as the agent sees it).
-    pub fn q_values(&mut self, state: [f64; 4]) -> Vec<f64> {
-        let observation = state.map(|v| v as f32);
-        if self.loaded.is_none() {
-            return self.trainer.q_values(observation).to_vec();
-        }
-        for (x, o) in self.input.as_mut_slice().iter_mut().zip(observation) {
-            *x = f64::from(o);
-        }
-        let net = self
-            .loaded
-            .as_ref()
-            .unwrap_or_else(|| self.trainer.network());
-        net.predict(&self.input, &mut self.buffers)
-            .map_or(vec![f64::NAN; 2], |q| q.as_slice().to_vec())
-    }
-
-    /// The greedy push for `observation` (ties go left, as `argmax` picks the first).
-    pub fn greedy_action(&mut self, observation: [f32; 4]) -> Push {
-        let q = self.q_values(observation.map(f64::from));
-        if q.len() == 2 && q[1] > q[0] {
-            Push::Right
-        } else {
-            Push::Left
-        }
+    /// Why training stopped early, if it did.
+    pub fn error(&self) -> Option<&str> {
+        self.error.as_deref()
     }
 
     /// The lesson's printed lines: the trailing mean every 100 episodes, then the verdict.
@@ -246,9 +192,6 @@ impl DqnSession {
         if let Some(e) = &self.error {
             return e.clone();
         }
-        if self.loaded.is_some() {
-            return "A loaded network acts; press Reset to train a new one.".into();
-        }
         let (fill, capacity) = self.trainer.replay_fill();
         let loss = self
             .trainer
@@ -261,20 +204,6 @@ impl DqnSession {
             self.trainer.env_steps(),
             self.trainer.trailing_mean()
         )
-    }
-
-    /// The acting network's weights as JSON.
-    pub fn network_json(&self) -> String {
-        self.network().to_json()
-    }
-
-    /// Replaces the acting network with the one in `text`, which must be a network of the
-    /// same shape; on any error nothing changes.
-    pub fn load_network_json(&mut self, text: &str) -> Result<(), String> {
-        let mut net = self.network().clone();
-        net.load_json(text).map_err(|e| e.to_string())?;
-        self.loaded = Some(net);
-        Ok(())
     }
 }
 
@@ -303,42 +232,12 @@ mod tests {
         };
         let (a, b) = (run(3), run(3));
         assert_eq!(a.lengths(), b.lengths());
-        assert_eq!(a.network_json(), b.network_json());
+        assert_eq!(a.network().to_json(), b.network().to_json());
         let (e, states) = a.last_drawn_episode().unwrap();
         assert_eq!(e % 5, 0);
         assert_eq!(states.len(), a.lengths()[e] as usize);
         assert_eq!(a.epsilons()[0], 1.0);
         assert_eq!(a.losses().len(), a.episodes_done());
-    }
-
-    #[test]
-    fn a_bad_file_changes_nothing_and_a_saved_one_loads_back() {
-        let mut s = DqnSession::new(Recipe::Lesson, &Overrides::default(), 1, 10).unwrap();
-        let before = s.network_json();
-        assert!(
-            s.load_network_json("{\"sizes\":[4,2],\"layers\":[")
-                .is_err()
-        );
-        let wrong = Mlp::new(&[4, 2], &mut Pcg64::seed_from_u64(0))
-            .unwrap()
-            .to_json();
-        assert!(s.load_network_json(&wrong).unwrap_err().contains("[4, 2]"));
-        assert_eq!(s.network_json(), before);
-        assert!(!s.finished());
-        s.load_network_json(&before).unwrap();
-        assert!(s.finished());
-        // Without serde_json's float_roundtrip (20 KB of wasm, gzipped) a number may read back
-        // one ulp off; the loaded network still acts as the saved one did.
-        let mut original = DqnSession::new(Recipe::Lesson, &Overrides::default(), 1, 10).unwrap();
-        for state in [[0.0; 4], [0.1, -0.5, 0.05, 1.0], [-2.0, 1.5, -0.2, -2.0]] {
-            let (a, b) = (s.q_values(state), original.q_values(state));
-            assert!(
-                a.iter()
-                    .zip(&b)
-                    .all(|(x, y)| (x - y).abs() <= 1e-12 * y.abs().max(1.0)),
-                "{a:?} vs {b:?}"
-            );
-        }
     }
 
     #[test]

@@ -1,17 +1,15 @@
-//! One animation frame of the DQN lesson, planned without a browser. Drawing comes first: the
-//! cart replays the last drawn training episode (or the greedy policy acts), then, when the
-//! run moved on, the charts, the network and the Q bars are redrawn, one panel per frame
-//! while training so no frame pays for all of them. Training gets what is left of the frame's
-//! adaptive budget, a few environment steps at a time, so the page keeps its frame rate while
-//! the network learns at full speed.
+//! One animation frame of the DQN lesson, planned without a browser: the cart replays the
+//! last drawn training episode (or the greedy policy acts), then, when the run moved on, the
+//! charts, the network and the Q bars are redrawn, one panel per frame while training so no
+//! frame pays for all of them. Training runs elsewhere (a worker) and arrives as reports
+//! ([`DqnStage::apply`]), so a frame never waits on it.
 
-use crate::animation::{FrameBudget, StepClock, run_for};
+use crate::animation::StepClock;
 use crate::cart_pole::sim::{CartPoleSim, Ending};
 
-use super::session::DqnSession;
+use super::mirror::DqnMirror;
+use super::report::DqnReport;
 
-/// Environment steps per training call; the budget is checked between calls.
-const STEPS_PER_CALL: u32 = 2;
 /// The charts are redrawn at most this often while training (ms).
 const CHART_INTERVAL_MS: f64 = 250.0;
 /// The read-outs follow the greedy policy at most this often (ms).
@@ -76,52 +74,79 @@ pub struct FramePlan {
 
 /// Everything the lesson's frame loop and controls share.
 pub struct DqnStage {
-    /// The run.
-    pub session: DqnSession,
+    /// The page's copy of the run.
+    pub run: DqnMirror,
     /// Whether training is running (not paused, not finished).
     pub training: bool,
     /// What the cart canvas shows.
     pub show: Show,
+    /// Training was paused and the network as it stands has not arrived yet: the greedy
+    /// policy waits for it, so it acts with the network training stopped at.
+    awaiting_network: bool,
     clock: StepClock,
     charted: Option<usize>,
     charted_at: f64,
-    /// Training steps done in the last frame (for the read-out).
-    pub steps_last_frame: u32,
     greedy_readout_at: f64,
     /// Panels still to redraw, one per frame while training.
     pending: Vec<Panel>,
-    budget: FrameBudget,
 }
 
 impl DqnStage {
-    /// A stage for `session`, not training yet.
-    pub fn new(session: DqnSession) -> Self {
+    /// A stage for `run`, not training yet.
+    pub fn new(run: DqnMirror) -> Self {
         DqnStage {
-            session,
+            run,
             training: false,
             show: Show::Idle,
+            awaiting_network: false,
             clock: StepClock::default(),
             charted: None,
             charted_at: f64::NEG_INFINITY,
-            steps_last_frame: 0,
             greedy_readout_at: f64::NEG_INFINITY,
             pending: Vec::new(),
-            budget: FrameBudget::default(),
         }
     }
 
-    /// Starts or pauses training (a finished run stays finished).
-    pub fn toggle_training(&mut self) {
-        self.training = !self.training && !self.session.finished();
+    /// Starts or pauses training (a finished run stays finished); returns whether it trains
+    /// now, for the caller to tell the worker.
+    pub fn toggle_training(&mut self) -> bool {
+        let was = self.training;
+        self.training = !self.training && !self.run.finished();
+        self.awaiting_network = was && !self.training;
         self.clock.pause();
+        self.training
+    }
+
+    /// Takes in a report of the worker's: the run moves on, and a finished run stops
+    /// training. A report that does not fit is an error and changes nothing.
+    pub fn apply(&mut self, report: DqnReport) -> Result<(), String> {
+        let paused = report.paused;
+        self.run.apply(report)?;
+        if paused || self.run.finished() {
+            self.awaiting_network = false;
+        }
+        if self.run.finished() {
+            self.training = false;
+        }
+        Ok(())
+    }
+
+    /// Ends the run with `message` (the worker stopped).
+    pub fn fail(&mut self, message: String) {
+        self.run.fail(message);
+        self.training = false;
+        self.awaiting_network = false;
     }
 
     /// Stops training and lets the greedy policy act on a fresh episode whose start is drawn
-    /// from `seed`.
-    pub fn watch_greedy(&mut self, seed: u64) {
-        self.training = false;
-        self.clock.pause();
+    /// from `seed`; returns whether training was running, for the caller to pause the worker.
+    pub fn watch_greedy(&mut self, seed: u64) -> bool {
+        let was = self.training;
+        if was {
+            self.toggle_training();
+        }
         self.show = Show::Greedy(Box::new(CartPoleSim::new(seed)));
+        was
     }
 
     /// One line on what is happening: the greedy policy's episode, or the training's state.
@@ -136,12 +161,7 @@ impl DqnStage {
                     "Greedy policy: step 200 of 200, balanced to the time limit.".to_string()
                 }
             },
-            _ if self.training => format!(
-                "{} ({} steps this frame)",
-                self.session.status_line(),
-                self.steps_last_frame
-            ),
-            _ => self.session.status_line(),
+            _ => self.run.status_line(),
         }
     }
 
@@ -160,7 +180,7 @@ impl DqnStage {
     /// Advances the cart canvas by `steps` 50 Hz steps: the replay moves on (and jumps to a
     /// newer drawn episode when it ends), the greedy policy acts.
     fn advance_show(&mut self, steps: u32) {
-        let newest = self.session.last_drawn_episode();
+        let newest = self.run.last_drawn_episode();
         match &mut self.show {
             Show::Replay {
                 episode,
@@ -176,12 +196,13 @@ impl DqnStage {
                     }
                 }
             }
+            Show::Greedy(_) if self.awaiting_network => {}
             Show::Greedy(sim) => {
                 for _ in 0..steps {
                     if sim.ending() != Ending::Running {
                         break;
                     }
-                    let push = self.session.greedy_action(sim.observation());
+                    let push = self.run.greedy_action(sim.observation());
                     sim.push(push);
                 }
             }
@@ -220,7 +241,7 @@ impl DqnStage {
             self.greedy_readout_at = timestamp;
             refresh = true;
         }
-        let episodes = self.session.episodes_done();
+        let episodes = self.run.episodes_done();
         let due = self.charted != Some(episodes)
             && (timestamp - self.charted_at >= CHART_INTERVAL_MS || !self.training);
         if due {
@@ -242,34 +263,11 @@ impl DqnStage {
         } else {
             core::mem::take(&mut self.pending)
         };
-        self.budget.frame(timestamp);
         FramePlan {
             scene,
             panels,
             refresh,
         }
-    }
-
-    /// Trains for what is left of the frame after `spent_ms` of drawing, reading the clock
-    /// through `now` (ms). Returns whether the run finished in this frame.
-    pub fn train_rest_of_frame(&mut self, spent_ms: f64, now: impl Fn() -> f64) -> bool {
-        self.steps_last_frame = 0;
-        if !self.training {
-            return false;
-        }
-        let budget = self.budget.left_after(spent_ms);
-        let session = &mut self.session;
-        let mut done = 0;
-        run_for(budget, now, || {
-            done += STEPS_PER_CALL;
-            session.advance(STEPS_PER_CALL)
-        });
-        self.steps_last_frame = done;
-        if self.session.finished() {
-            self.training = false;
-            return true;
-        }
-        false
     }
 
     /// Forgets which panels are drawn, so the next frame redraws every one (after a network
@@ -285,10 +283,15 @@ mod tests {
     use core::cell::Cell;
 
     use super::*;
+    use crate::dqn::lesson_job::DqnLessonJob;
     use crate::dqn::params::{Overrides, Recipe};
 
-    fn stage() -> DqnStage {
-        DqnStage::new(DqnSession::new(Recipe::Improved, &Overrides::default(), 5, 1).unwrap())
+    fn stage_and_job() -> (DqnStage, DqnLessonJob) {
+        let o = Overrides::default();
+        (
+            DqnStage::new(DqnMirror::new(Recipe::Improved, &o, 5).unwrap()),
+            DqnLessonJob::new(Recipe::Improved, &o, 5, 1).unwrap(),
+        )
     }
 
     /// A clock that moves on by `step` ms each time it is read.
@@ -302,7 +305,7 @@ mod tests {
 
     #[test]
     fn paused_the_panels_are_drawn_at_once_and_training_spreads_them_over_frames() {
-        let mut st = stage();
+        let (mut st, mut job) = stage_and_job();
         let plan = st.plan_frame(0.0, true);
         assert_eq!(plan.panels, Panel::ALL);
         assert!(plan.refresh);
@@ -310,11 +313,12 @@ mod tests {
             st.plan_frame(16.0, true).panels.is_empty(),
             "nothing changed"
         );
-        st.toggle_training();
-        // The first frame's training finishes episodes; the next chart is due 250 ms later.
-        while st.session.episodes_done() == 0 {
+        assert!(st.toggle_training());
+        // Reports arrive; the next chart is due 250 ms after the last.
+        let now = ticking(0.5);
+        while st.run.episodes_done() == 0 {
             st.plan_frame(32.0, true);
-            st.train_rest_of_frame(0.0, ticking(0.5));
+            st.apply(job.run_for(5.0, &now)).unwrap();
         }
         let frames: Vec<Vec<Panel>> = (0..6)
             .map(|i| st.plan_frame(300.0 + 16.0 * f64::from(i), true).panels)
@@ -328,34 +332,41 @@ mod tests {
     }
 
     #[test]
-    fn training_stops_at_the_budget_and_counts_its_steps() {
-        let mut st = stage();
-        st.plan_frame(0.0, true);
-        assert!(!st.train_rest_of_frame(0.0, ticking(1.0)));
-        assert_eq!(st.steps_last_frame, 0, "paused: no training");
-        st.toggle_training();
-        st.train_rest_of_frame(2.0, ticking(1.0));
-        // A 10 ms budget less 2 ms of drawing is 8 ms; the clock moves 1 ms per reading and
-        // one reading sets the deadline, so 7 calls of 2 steps fit.
-        assert_eq!(st.steps_last_frame, 14);
-        assert!(st.status().contains("(14 steps this frame)"));
+    fn a_finished_or_failed_run_stops_training_and_cannot_start_again() {
+        let (mut st, _) = stage_and_job();
+        assert!(st.toggle_training());
+        st.fail("The worker stopped.".into());
+        assert!(!st.training);
+        assert!(!st.toggle_training(), "a failed run stays stopped");
+        assert_eq!(st.status(), "The worker stopped.");
+        assert_eq!(
+            st.run.log().last().map(String::as_str),
+            Some("The worker stopped.")
+        );
     }
 
     #[test]
-    fn the_replay_shows_a_drawn_episode_and_the_greedy_policy_acts() {
-        let mut st = stage();
+    fn the_replay_shows_a_drawn_episode_and_the_greedy_policy_waits_for_the_paused_network() {
+        let (mut st, mut job) = stage_and_job();
         st.toggle_training();
-        while st.session.last_drawn_episode().is_none() {
-            st.train_rest_of_frame(0.0, ticking(0.5));
+        let now = ticking(0.5);
+        while st.run.last_drawn_episode().is_none() {
+            st.apply(job.run_for(5.0, &now)).unwrap();
         }
         st.plan_frame(0.0, false);
         let (_, first) = st.shown_states().unwrap();
-        let (_, states) = st.session.last_drawn_episode().unwrap();
+        let (_, states) = st.run.last_drawn_episode().unwrap();
         assert_eq!(first, states[0]);
-        st.watch_greedy(7);
+        assert!(st.watch_greedy(7), "training was running");
         assert!(!st.training);
         st.plan_frame(1000.0, false);
         st.plan_frame(1100.0, false);
+        assert!(st.status().contains("step 0 of"), "{}", st.status());
+        // The worker's answer to the pause carries the network; then the policy acts.
+        st.apply(job.report(now(), true)).unwrap();
+        st.plan_frame(1200.0, false);
+        st.plan_frame(1300.0, false);
         assert!(st.status().starts_with("Greedy policy"), "{}", st.status());
+        assert!(!st.status().contains("step 0 of"), "{}", st.status());
     }
 }

@@ -1,23 +1,21 @@
-//! Several seeds at once, slippery and firm ice side by side: the runs are worked through a
-//! slice at a time (the page gives each frame a few milliseconds), and for each side the
-//! page plots the mean of the runs' 50-episode moving averages inside a one-deviation band.
+//! Several seeds at once, slippery and firm ice side by side, as the page keeps them: the
+//! runs are handed out one at a time to whichever worker is free
+//! ([`CompareJob`](super::compare_job::CompareJob) runs each), and for each side the page
+//! plots the mean of the runs' 50-episode moving averages inside a one-deviation band.
 
-use icepole::agents::bucket_goal_counts;
 use icepole::env::frozen_lake::Map;
 
-use super::training::Training;
+use super::remote::{CompareReport, CompareSummary, QRunSpec};
+use crate::jobs::request::JobRequest;
 use crate::settings::Settings;
-use crate::stats::{WINDOW, moving_average};
 
 /// Most seeds per side.
 pub const MAX_SEEDS: u32 = 20;
-/// Steps between two looks at the clock.
-const CHUNK: usize = 256;
 
 /// The results of one side (slippery or firm).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Side {
-    /// Each run's moving average.
+    /// Each run's moving average, in seed order.
     pub averages: Vec<Vec<f64>>,
     /// Each run's goal count in the last tenth.
     pub last_tenth: Vec<usize>,
@@ -37,91 +35,118 @@ impl Side {
     }
 }
 
+/// One run of the comparison and where it is.
+#[derive(Debug, Clone, PartialEq)]
+struct CompareRun {
+    spec: QRunSpec,
+    progress: f64,
+    result: Option<Result<CompareSummary, String>>,
+}
+
 /// A comparison in progress.
-#[derive(Debug)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Comparison {
-    map: Map,
-    settings: Settings,
-    /// Runs still to start, `(slippery, seed)`, the next one last.
-    queue: Vec<(bool, u64)>,
-    current: Option<(bool, Training)>,
-    sides: [Side; 2],
-    total: usize,
-    done: usize,
+    /// The slippery runs, then the firm ones, each side in seed order.
+    runs: Vec<CompareRun>,
+    handed_out: usize,
 }
 
 impl Comparison {
     /// `seeds` runs per side (clamped to 1..=[`MAX_SEEDS`]) on `map`, with the settings'
     /// hyperparameters, from the settings' seed on.
-    pub fn new(map: Map, settings: &Settings, seeds: u32) -> Comparison {
+    pub fn new(map: &Map, settings: &Settings, seeds: u32) -> Comparison {
         let seeds = seeds.clamp(1, MAX_SEEDS);
         let first = settings.seed;
-        let queue: Vec<(bool, u64)> = [true, false]
+        let runs = [true, false]
             .into_iter()
             .flat_map(|slip| (0..u64::from(seeds)).map(move |i| (slip, first.wrapping_add(i))))
-            .rev()
+            .map(|(slip, seed)| CompareRun {
+                spec: QRunSpec::of(map, slip, seed, settings),
+                progress: 0.0,
+                result: None,
+            })
             .collect();
         Comparison {
-            map,
-            settings: settings.clone(),
-            total: queue.len(),
-            queue,
-            current: None,
-            sides: Default::default(),
-            done: 0,
+            runs,
+            handed_out: 0,
         }
     }
 
-    /// Works while `keep_going()` says so (the caller checks its clock).
-    pub fn work(&mut self, mut keep_going: impl FnMut() -> bool) {
-        while keep_going() {
-            if self.current.is_none() {
-                let Some((slip, seed)) = self.queue.pop() else {
-                    return;
-                };
-                match Training::new(self.map.clone(), slip, seed, &self.settings) {
-                    Ok(t) => self.current = Some((slip, t)),
-                    Err(_) => {
-                        self.done += 1;
-                        continue;
-                    }
-                }
-            }
-            let Some((slip, t)) = self.current.as_mut() else {
-                return;
-            };
-            t.advance_while(CHUNK, &mut keep_going);
-            if t.is_finished() {
-                let side = &mut self.sides[usize::from(!*slip)];
-                side.averages.push(moving_average(t.run.returns(), WINDOW));
-                let last = bucket_goal_counts(t.run.returns(), 10).last().copied();
-                side.last_tenth.push(last.unwrap_or(0));
-                side.optimum = t.optimum;
-                self.current = None;
-                self.done += 1;
-            }
+    /// The next run to start and its request, or `None` when every run is handed out.
+    pub fn next_request(&mut self) -> Option<(usize, JobRequest)> {
+        let index = self.handed_out;
+        let run = self.runs.get(index)?;
+        self.handed_out += 1;
+        Some((
+            index,
+            JobRequest::QLearningCompare {
+                run: run.spec.clone(),
+            },
+        ))
+    }
+
+    /// Takes in a report for run `index`; one for another run changes nothing and is an
+    /// error.
+    pub fn apply(&mut self, index: usize, report: CompareReport) -> Result<(), String> {
+        let run = self.runs.get_mut(index).ok_or("there is no such run")?;
+        if (report.slippery, report.seed) != (run.spec.slippery, run.spec.seed) {
+            return Err("a report did not fit its run".into());
+        }
+        run.progress = report.progress.clamp(0.0, 1.0);
+        if let Some(summary) = report.done {
+            run.result = Some(Ok(summary));
+        }
+        Ok(())
+    }
+
+    /// Ends run `index` with an error (settings the core rejects, a worker that stopped); the
+    /// others go on, and the sides leave it out.
+    pub fn fail(&mut self, index: usize, why: String) {
+        if let Some(run) = self.runs.get_mut(index) {
+            run.result = Some(Err(why));
+            run.progress = 1.0;
         }
     }
 
-    /// Finished runs over all runs, in `[0, 1]`.
+    /// Finished work over all work, in `[0, 1]`.
     pub fn progress(&self) -> f64 {
-        self.done as f64 / self.total.max(1) as f64
+        let sum: f64 = self.runs.iter().map(|r| r.progress).sum();
+        sum / self.runs.len().max(1) as f64
     }
 
     /// Whether every run has finished.
     pub fn is_finished(&self) -> bool {
-        self.queue.is_empty() && self.current.is_none()
+        self.runs.iter().all(|r| r.result.is_some())
     }
 
-    /// The slippery side's results, then the firm side's.
-    pub fn sides(&self) -> &[Side; 2] {
-        &self.sides
+    /// The first error a run stopped with, if any did.
+    pub fn error(&self) -> Option<&str> {
+        self.runs
+            .iter()
+            .find_map(|r| r.result.as_ref()?.as_ref().err().map(String::as_str))
+    }
+
+    /// The slippery side's results, then the firm side's, each in seed order whatever order
+    /// the runs finished in.
+    pub fn sides(&self) -> [Side; 2] {
+        let mut sides: [Side; 2] = Default::default();
+        for run in &self.runs {
+            if let Some(Ok(summary)) = &run.result {
+                let side = &mut sides[usize::from(!run.spec.slippery)];
+                side.averages.push(summary.average.clone());
+                side.last_tenth.push(summary.last_tenth);
+                side.optimum = summary.optimum;
+            }
+        }
+        sides
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::jobs::job::run_to_end;
+    use crate::jobs::report::JobReport;
 
     #[test]
     fn both_sides_run_every_seed_and_firm_ice_is_learnt_better() {
@@ -129,17 +154,21 @@ mod tests {
             episodes: 400,
             ..Settings::default()
         };
-        let mut c = Comparison::new(Map::four_by_four(), &s, 2);
-        let mut slices = 0;
-        while !c.is_finished() {
-            let mut budget = 3;
-            c.work(|| {
-                budget -= 1;
-                budget > 0
-            });
-            slices += 1;
+        let mut c = Comparison::new(&Map::four_by_four(), &s, 2);
+        let mut requests: Vec<(usize, JobRequest)> =
+            core::iter::from_fn(|| c.next_request()).collect();
+        assert_eq!(requests.len(), 4);
+        // Finishing out of order changes nothing: the sides are in seed order.
+        requests.reverse();
+        for (index, request) in requests {
+            for report in run_to_end(&request) {
+                let JobReport::QLearningCompare(r) = report else {
+                    panic!("{report:?}");
+                };
+                c.apply(index, r).unwrap();
+            }
         }
-        assert!(slices > 2, "the work was cut into slices");
+        assert!(c.is_finished());
         assert_eq!(c.progress(), 1.0);
         let [slippery, firm] = c.sides();
         assert_eq!((slippery.averages.len(), firm.averages.len()), (2, 2));
@@ -147,6 +176,33 @@ mod tests {
         assert!(
             firm.describe("Firm ice")
                 .starts_with("Firm ice: 2 runs, on average")
+        );
+        let seed_0 = crate::q_learning::training::returns_of(&Map::four_by_four(), true, 0, &s);
+        assert_eq!(
+            slippery.averages[0],
+            crate::stats::moving_average(&seed_0, crate::stats::WINDOW)
+        );
+    }
+
+    #[test]
+    fn a_failed_run_is_left_out_and_said() {
+        let mut c = Comparison::new(&Map::four_by_four(), &Settings::default(), 1);
+        let (first, _) = c.next_request().unwrap();
+        c.fail(first, "The worker stopped.".into());
+        assert!(!c.is_finished());
+        assert_eq!(c.error(), Some("The worker stopped."));
+        assert_eq!(c.sides()[0].averages.len(), 0);
+        assert!(
+            c.apply(
+                1,
+                CompareReport {
+                    slippery: true,
+                    seed: 0,
+                    progress: 0.5,
+                    done: None
+                }
+            )
+            .is_err()
         );
     }
 }

@@ -1,21 +1,25 @@
 //! The Q-learning lesson's state: the run, a table restored from storage or imported (shown
-//! until Train starts a run), and what one animation frame does to them: so many steps at
-//! the chosen speed, or as many as the frame's budget allows.
+//! until Train starts a run), the fast mode's run as a worker reports it ([`RemoteRun`]), and
+//! what one animation frame does to them: so many steps at the chosen speed.
 
-use icepole::agents::QTable;
+use icepole::agents::{QTable, QUpdate};
 use icepole::env::frozen_lake::{Direction, Map};
 
+use super::remote::{QRunReport, QRunSpec};
+use super::remote_run::RemoteRun;
 use super::training::Training;
 use crate::animation::Pacer;
 use crate::files::saved_run::SavedRun;
+use crate::jobs::request::JobRequest;
 use crate::settings::Settings;
 
 /// Most steps one animated frame takes, however fast the speed.
 const MAX_STEPS_PER_FRAME: usize = 5000;
-/// Milliseconds of training per frame in fast mode (leaves room to draw at 60 fps).
-pub const FAST_BUDGET_MS: f64 = 9.0;
-/// Steps between two looks at the clock in fast mode.
-const FAST_CHUNK: usize = 256;
+/// Milliseconds per frame the page's own run may take to catch up with the fast mode's
+/// (leaves room to draw at 60 fps).
+pub const CATCH_UP_BUDGET_MS: f64 = 9.0;
+/// Steps between two looks at the clock while catching up.
+const CATCH_UP_CHUNK: usize = 256;
 /// The charts are redrawn about this many times per run, and at its end.
 const REDRAWS_PER_RUN: usize = 100;
 
@@ -26,7 +30,7 @@ pub enum Mode {
     Idle,
     /// Stepping at the chosen speed, drawing every step.
     Animating,
-    /// Running the rest as fast as frames allow, drawing once per frame.
+    /// A worker runs the rest as fast as it can; the page draws its reports.
     Fast,
 }
 
@@ -52,6 +56,25 @@ pub struct Lab {
     pub chart_version: u64,
     /// The episode count when the charts were last bumped.
     charted_at: usize,
+    /// The run the settings name, as a worker is asked for it.
+    spec: QRunSpec,
+    /// The fast mode's run, while it is ahead of the page's own.
+    remote: Option<RemoteRun>,
+}
+
+/// What the lesson shows of the run: the page's own, or the fast mode's while it is ahead.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Shown<'a> {
+    /// The table.
+    pub q: &'a QTable,
+    /// Each finished episode's discounted return.
+    pub returns: &'a [f64],
+    /// The last update.
+    pub update: Option<QUpdate>,
+    /// The agent's state in the episode under way.
+    pub agent: Option<usize>,
+    /// Finished episodes over planned ones, in `[0, 1]`.
+    pub progress: f64,
 }
 
 /// What a frame did.
@@ -66,17 +89,21 @@ impl Lab {
     /// of the same settings, say) until training starts.
     pub fn new(map: Map, settings: &Settings, restored: Option<Snapshot>) -> Lab {
         Lab {
+            spec: QRunSpec::of(&map, settings.slippery, settings.seed, settings),
             training: Training::new(map, settings.slippery, settings.seed, settings),
             snapshot: restored,
             chart_version: 0,
             charted_at: 0,
+            remote: None,
         }
     }
 
-    /// Starts the run over from its seed, forgetting any snapshot.
+    /// Starts the run over from its seed, forgetting any snapshot and the fast mode's run.
     pub fn reset(&mut self, map: Map, settings: &Settings) {
+        self.spec = QRunSpec::of(&map, settings.slippery, settings.seed, settings);
         self.training = Training::new(map, settings.slippery, settings.seed, settings);
         self.snapshot = None;
+        self.remote = None;
         self.charted_at = 0;
         self.chart_version += 1;
     }
@@ -85,12 +112,64 @@ impl Lab {
     /// the snapshot either way, since a press means the learner wants the live run.
     pub fn start(&mut self) -> bool {
         self.snapshot = None;
-        self.training.as_ref().is_ok_and(|t| !t.is_finished())
+        let remote_done = self.ahead().is_some_and(|r| r.finished);
+        !remote_done && self.training.as_ref().is_ok_and(|t| !t.is_finished())
     }
 
-    /// One environment step (the Step button).
+    /// What a worker is asked for to run the fast mode: the learner's run from its seed.
+    pub fn fast_request(&self) -> JobRequest {
+        JobRequest::QLearningFast {
+            run: self.spec.clone(),
+        }
+    }
+
+    /// Takes in a report of the fast mode's worker; the charts are redrawn about a hundred
+    /// times a run. A report that does not fit changes nothing and is an error.
+    pub fn apply_fast(&mut self, report: QRunReport) -> Result<(), String> {
+        let Ok(t) = &self.training else {
+            return Ok(());
+        };
+        let (q, every) = (
+            t.run.q_table().clone(),
+            (t.run.config().episodes / REDRAWS_PER_RUN).max(1),
+        );
+        let remote = self.remote.get_or_insert_with(|| RemoteRun::new(q));
+        remote.apply(report)?;
+        let episodes = remote.returns.len();
+        if remote.finished || episodes >= self.charted_at + every {
+            self.charted_at = episodes;
+            self.chart_version += 1;
+        }
+        Ok(())
+    }
+
+    /// The fast mode's run, if it is ahead of the page's own.
+    fn ahead(&self) -> Option<&RemoteRun> {
+        let local = self.training.as_ref().map_or(0, |t| t.run.env_steps());
+        self.remote.as_ref().filter(|r| r.env_steps > local)
+    }
+
+    /// Brings the page's own run to where the fast mode's is, in chunks while `keep_going()`
+    /// says so; forgets the fast mode's run once there. Returns whether it got there.
+    fn catch_up(&mut self, mut keep_going: impl FnMut() -> bool) -> bool {
+        let target = self.ahead().map(|r| r.env_steps);
+        if let (Some(target), Ok(t)) = (target, &mut self.training) {
+            while t.run.env_steps() < target && !t.is_finished() {
+                if !keep_going() {
+                    return false;
+                }
+                let left = target - t.run.env_steps();
+                t.advance(left.min(CATCH_UP_CHUNK as u64) as usize);
+            }
+        }
+        self.remote = None;
+        true
+    }
+
+    /// One environment step (the Step button), after catching up with the fast mode's run.
     pub fn step(&mut self) {
         self.snapshot = None;
+        self.catch_up(|| true);
         if let Ok(t) = &mut self.training {
             t.advance(1);
         }
@@ -103,8 +182,9 @@ impl Lab {
         self.chart_version += 1;
     }
 
-    /// One animation frame in `mode`: `pacer` hands out the steps of an animated run, `now`
-    /// (ms) bounds a fast one.
+    /// One animation frame in `mode`: `pacer` hands out the steps of an animated run, after
+    /// the page's own run caught up with the fast mode's (`now`, in ms, bounds a frame's
+    /// catching up). A fast frame only reports whether the worker's run is over.
     pub fn frame(
         &mut self,
         mode: Mode,
@@ -112,19 +192,22 @@ impl Lab {
         pacer: &mut Pacer,
         now: impl Fn() -> f64,
     ) -> FrameOutcome {
-        let Ok(training) = &mut self.training else {
+        if mode == Mode::Fast {
+            let finished = self.ahead().is_some_and(|r| r.finished);
+            return FrameOutcome { finished };
+        }
+        if mode == Mode::Animating {
+            let due = pacer.due(timestamp, MAX_STEPS_PER_FRAME);
+            let start = now();
+            if self.catch_up(|| now() - start < CATCH_UP_BUDGET_MS)
+                && let Ok(t) = &mut self.training
+            {
+                t.advance(due);
+            }
+        }
+        let Ok(training) = &self.training else {
             return FrameOutcome { finished: true };
         };
-        match mode {
-            Mode::Animating => {
-                training.advance(pacer.due(timestamp, MAX_STEPS_PER_FRAME));
-            }
-            Mode::Fast => {
-                let start = now();
-                training.advance_while(FAST_CHUNK, || now() - start < FAST_BUDGET_MS);
-            }
-            Mode::Idle => {}
-        }
         let finished = training.is_finished();
         let every = (training.run.config().episodes / REDRAWS_PER_RUN).max(1);
         let episodes = training.run.episode();
@@ -137,11 +220,33 @@ impl Lab {
 
     /// The run as it would be stored under `key` (none when the settings were rejected).
     pub fn saved_run(&self, key: &str) -> Option<SavedRun> {
-        let t = self.training.as_ref().ok()?;
+        let shown = self.shown()?;
         Some(SavedRun {
             key: key.to_string(),
-            q: t.run.q_table().values().to_vec(),
-            returns: t.run.returns().to_vec(),
+            q: shown.q.values().to_vec(),
+            returns: shown.returns.to_vec(),
+        })
+    }
+
+    /// The run on screen: the fast mode's while it is ahead, else the page's own (none when
+    /// the settings were rejected).
+    pub fn shown(&self) -> Option<Shown<'_>> {
+        let t = self.training.as_ref().ok()?;
+        Some(match self.ahead() {
+            Some(r) => Shown {
+                q: &r.q,
+                returns: &r.returns,
+                update: r.last_update,
+                agent: r.agent,
+                progress: r.returns.len() as f64 / t.run.config().episodes.max(1) as f64,
+            },
+            None => Shown {
+                q: t.run.q_table(),
+                returns: t.run.returns(),
+                update: t.run.last_update().copied(),
+                agent: t.run.current_state(),
+                progress: t.progress(),
+            },
         })
     }
 
@@ -149,7 +254,7 @@ impl Lab {
     pub fn table(&self) -> Option<&QTable> {
         match &self.snapshot {
             Some(s) => Some(&s.q),
-            None => self.training.as_ref().ok().map(|t| t.run.q_table()),
+            None => self.shown().map(|s| s.q),
         }
     }
 }
@@ -178,37 +283,68 @@ impl Snapshot {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::q_learning::fast_job::FastJob;
 
-    fn lab(episodes: u32) -> Lab {
-        let s = Settings {
+    fn l_settings(episodes: u32) -> Settings {
+        Settings {
             episodes,
             slippery: false,
             ..Settings::default()
-        };
-        Lab::new(Map::four_by_four(), &s, None)
+        }
+    }
+
+    fn lab(episodes: u32) -> Lab {
+        Lab::new(Map::four_by_four(), &l_settings(episodes), None)
     }
 
     #[test]
-    fn fast_frames_run_to_the_end_within_their_budget() {
+    fn the_fast_runs_reports_show_and_the_own_run_catches_up_to_the_same_step() {
         let mut l = lab(300);
         let mut pacer = Pacer::new(20.0);
-        // A clock that moves 1 ms per reading: a fast frame runs 8 chunks of steps.
+        l.frame(Mode::Animating, 0.0, &mut pacer, || 0.0);
+        l.frame(Mode::Animating, 500.0, &mut pacer, || 0.0);
+        let own_steps = l.training.as_ref().unwrap().run.env_steps();
+        assert!(own_steps > 0, "the page animated a few steps first");
+        let JobRequest::QLearningFast { run } = l.fast_request() else {
+            panic!("not a fast request");
+        };
+        let mut job = FastJob::new(&run).unwrap();
         let t = core::cell::Cell::new(0.0);
         let now = || {
             t.set(t.get() + 1.0);
             t.get()
         };
-        let mut frames = 0;
-        while !l.frame(Mode::Fast, 0.0, &mut pacer, now).finished {
-            frames += 1;
-            assert!(frames < 1000, "fast mode never finished");
+        let before = l.chart_version;
+        // Halfway: the worker is ahead, and the page shows its run.
+        while job_steps(&l) < 600 {
+            l.apply_fast(job.run_for(2.0, now)).unwrap();
         }
-        let steps = l.training.as_ref().unwrap().run.env_steps();
-        assert!(
-            steps as usize <= (frames + 1) * 8 * FAST_CHUNK + 100,
-            "{steps} steps"
-        );
+        assert!(l.chart_version > before);
+        let shown = l.shown().unwrap();
+        assert!(shown.returns.len() > 10 && shown.progress > 0.0);
+        assert!(!l.frame(Mode::Fast, 600.0, &mut pacer, || 0.0).finished);
+        // Paused there, Step first catches up to the worker's step, then steps once.
+        let worker_steps = job_steps(&l);
+        l.step();
+        let own = l.training.as_ref().unwrap();
+        assert_eq!(own.run.env_steps(), worker_steps + 1);
+        let mut whole = Training::new(Map::four_by_four(), false, 0, &l_settings(300)).unwrap();
+        whole.advance(worker_steps as usize + 1);
+        assert_eq!(own.run.q_table(), whole.run.q_table());
+        // Fast again to the end: the worker's finished run is what the lesson shows and saves.
+        let mut job = FastJob::new(&run).unwrap();
+        while !job.is_finished() {
+            l.apply_fast(job.run_for(2.0, now)).unwrap();
+        }
+        assert!(l.frame(Mode::Fast, 700.0, &mut pacer, || 0.0).finished);
         assert!(!l.start(), "a finished run does not start again");
+        whole.advance_while(1024, || true);
+        assert_eq!(l.saved_run("k").unwrap().returns, whole.run.returns());
+        assert_eq!(l.table(), Some(whole.run.q_table()));
+    }
+
+    fn job_steps(l: &Lab) -> u64 {
+        l.remote.as_ref().map_or(0, |r| r.env_steps)
     }
 
     #[test]

@@ -56,39 +56,48 @@ impl QLearningView {
         let bucket = (planned / TENTHS).max(1);
         let origin = lab.snapshot.as_ref().map(|s| s.origin.clone());
         let Ok(t) = &lab.training else {
-            return QLearningView {
-                picture,
-                returns: Vec::new(),
-                progress: 0.0,
-                update: None,
-                error: lab.training.as_ref().err().cloned(),
-                optimum: None,
-                bucket,
-                counts: vec![0; TENTHS],
-                origin,
-            };
+            return QLearningView::rejected(lab, picture, bucket, origin);
+        };
+        // The run on screen: the page's own, or the fast mode's while a worker is ahead.
+        let Some(shown) = lab.shown() else {
+            return QLearningView::rejected(lab, picture, bucket, origin);
         };
         let (q, returns) = match &lab.snapshot {
             Some(s) => (s.q.values().to_vec(), s.returns.clone()),
-            None => (t.run.q_table().values().to_vec(), t.run.returns().to_vec()),
+            None => (shown.q.values().to_vec(), shown.returns.to_vec()),
         };
         let live = lab.snapshot.is_none();
-        let update = t.run.last_update().copied().filter(|_| live);
+        let update = shown.update.filter(|_| live);
         picture.agent = live
-            .then(|| t.run.current_state().or(update.map(|u| u.next_state)))
+            .then(|| shown.agent.or(update.map(|u| u.next_state)))
             .flatten();
         picture.q = Some(q);
         picture.updated = update.map(|u| (u.state, u.action));
         let counts = goal_counts(&returns, planned, TENTHS);
         QLearningView {
             picture,
-            progress: t.progress(),
+            progress: shown.progress,
             update,
             error: None,
             optimum: t.optimum,
             bucket,
             counts,
             returns,
+            origin,
+        }
+    }
+
+    /// The view of settings the core rejected: an empty lake and the reason.
+    fn rejected(lab: &Lab, picture: GridPicture, bucket: usize, origin: Option<String>) -> Self {
+        QLearningView {
+            picture,
+            returns: Vec::new(),
+            progress: 0.0,
+            update: None,
+            error: lab.training.as_ref().err().cloned(),
+            optimum: None,
+            bucket,
+            counts: vec![0; TENTHS],
             origin,
         }
     }

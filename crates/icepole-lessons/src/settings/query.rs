@@ -85,6 +85,7 @@ pub fn parse(pairs: &[(String, String)]) -> Parsed {
                 .is_some(),
             "speed" => int_in(v, limits::SPEED).map(|x| s.speed = x).is_some(),
             "embed" => parse_bool(v).map(|b| s.embed = b).is_some(),
+            "workers" => parse_bool(v).map(|b| s.workers = b).is_some(),
             "recipe" => Recipe::from_id(v).map(|r| s.recipe = r).is_some(),
             "draw_every" => int_in(v, (1, DRAW_EVERY_MAX))
                 .map(|n| s.draw_every = n)
@@ -130,6 +131,7 @@ fn used_value(name: &str, s: &Settings, has_seed: bool) -> String {
         "recipe" => s.recipe.id().into(),
         "draw_every" => s.draw_every.to_string(),
         "embed" => u8::from(s.embed).to_string(),
+        "workers" => u8::from(s.workers).to_string(),
         key => match DqnParam::from_key(key) {
             Some(param) => s
                 .dqn
@@ -165,7 +167,8 @@ fn int_in(v: &str, (low, high): (u32, u32)) -> Option<u32> {
 }
 
 impl Settings {
-    /// The query pairs of these settings, in a stable order; `embed` only when set.
+    /// The query pairs of these settings, in a stable order; `embed` only when set, `workers`
+    /// only when off.
     pub fn to_pairs(&self) -> Vec<(&'static str, String)> {
         let mut out = vec![
             ("lesson", self.lesson.id().to_string()),
@@ -188,6 +191,9 @@ impl Settings {
         out.extend(self.dqn.to_pairs());
         if self.embed {
             out.push(("embed", "1".into()));
+        }
+        if !self.workers {
+            out.push(("workers", "0".into()));
         }
         out
     }

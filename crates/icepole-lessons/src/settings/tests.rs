@@ -29,6 +29,7 @@ fn every_setting_round_trips_through_the_query() {
         episodes: 500,
         speed: 60,
         embed: true,
+        workers: false,
         ..Settings::default()
     };
     let q: Vec<(String, String)> = s
@@ -103,6 +104,13 @@ fn embed_is_written_only_when_set() {
         .map(|(k, _)| *k)
         .collect();
     assert!(!names.contains(&"embed"));
+    assert!(!names.contains(&"workers"), "workers only when off");
+    let p = parse(&pairs(&[("workers", "maybe")]));
+    assert!(p.settings.workers);
+    assert_eq!(
+        p.notices[0].to_string(),
+        "workers=\"maybe\" is not valid; using workers=1"
+    );
 }
 
 #[test]

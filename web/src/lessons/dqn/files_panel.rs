@@ -26,13 +26,22 @@ pub struct DqnFilesProps {
 
 /// Loads `text` into the run's network, and says what happened.
 fn load_into(stage: &StageHandle, text: &str, from: &str) -> Result<String, String> {
-    let mut guard = stage.0.borrow_mut();
-    let st = guard.as_mut().ok_or("there is no run to load it into")?;
-    st.training = false;
-    st.session
-        .load_network_json(text)
-        .map(|()| format!("Loaded the network from {from}."))
-        .map_err(|e| format!("Could not load {from}: {e}. The network was not changed."))
+    let outcome = {
+        let mut guard = stage.stage.borrow_mut();
+        let st = guard.as_mut().ok_or("there is no run to load it into")?;
+        st.run
+            .load_network_json(text)
+            .map(|()| format!("Loaded the network from {from}."))
+            .map_err(|e| format!("Could not load {from}: {e}. The network was not changed."))
+    };
+    if outcome.is_ok() {
+        // The loaded network acts from now on: the run it replaced stops training.
+        stage.stop();
+        if let Some(st) = stage.stage.borrow_mut().as_mut() {
+            st.training = false;
+        }
+    }
+    outcome
 }
 
 /// The save and load controls with their message.
@@ -43,10 +52,10 @@ pub fn dqn_files(props: &DqnFilesProps) -> Html {
         let stage = props.stage.clone();
         move || {
             stage
-                .0
+                .stage
                 .borrow()
                 .as_ref()
-                .map(|st| st.session.network_json())
+                .map(|st| st.run.network_json())
         }
     };
     let on_download = {

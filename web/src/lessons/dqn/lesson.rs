@@ -1,21 +1,27 @@
-//! The DQN lesson: a 4-24-48-2 network learns CartPole-v0 live in the page, with the
-//! lesson's recipe or the improved one. Training is time-sliced per animation frame (see
-//! `dqn_frame`), so the cart, the charts and the network drawing stay smooth while it runs.
+//! The DQN lesson: a 4-24-48-2 network learns CartPole-v0 live, with the lesson's recipe or
+//! the improved one. The network trains in a Web Worker (or, where there are none, on the
+//! main thread between frames) and the page draws its reports, so the cart, the charts and
+//! the network drawing stay smooth while it runs; below, many seeds of each recipe side by
+//! side.
+
+use std::rc::Rc;
 
 use icepole_lessons::dqn::params::Recipe;
 use icepole_lessons::dqn::recipe_text::{describe, sentence};
-use icepole_lessons::dqn::session::DqnSession;
-use icepole_lessons::dqn::stage::{DqnStage, Panel};
+use icepole_lessons::dqn::stage::Panel;
+use icepole_lessons::jobs::request::ToWorker;
 use yew::prelude::*;
 
 use super::files_panel::DqnFiles;
 use super::form::DqnForm;
 use super::paint::{Canvases, draw_panel, frame};
+use super::seeds_panel::SeedsPanel;
 use super::stage_handle::StageHandle;
 use crate::draw::{cart_pole, network};
 use crate::lessons::props::LessonProps;
 use crate::platform::frame_loop::FrameLoop;
 use crate::platform::media;
+use crate::platform::workers::backend;
 use crate::widgets::lesson_text::LessonText;
 use crate::widgets::play_controls::PlayControls;
 
@@ -35,7 +41,8 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
     let build_error = use_state(|| None::<String>);
     let refresh = use_force_update();
 
-    // A new run whenever the seed, the recipe or a hyperparameter changes.
+    // A new run whenever the seed, the recipe or a hyperparameter changes; the old one's
+    // runner is terminated, and so is this one's when the lesson closes.
     {
         let (stage, canvases, build_error, refresh) = (
             (*stage).clone(),
@@ -44,21 +51,13 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
             refresh.clone(),
         );
         let key = (s.seed, s.recipe, s.dqn.clone());
-        let draw_every = s.draw_every;
-        use_effect_with(key, move |(seed, recipe, overrides)| {
-            match DqnSession::new(*recipe, overrides, *seed, draw_every) {
-                Ok(session) => {
-                    *stage.0.borrow_mut() = Some(DqnStage::new(session));
-                    build_error.set(None);
-                }
-                Err(message) => {
-                    *stage.0.borrow_mut() = None;
-                    build_error.set(Some(message));
-                }
-            }
+        let settings = s.clone();
+        use_effect_with(key, move |_| {
+            build_error.set(stage.reset(&settings).err());
+            let drawn = stage.clone();
             let frames = FrameLoop::start(move |t| {
-                let changed = stage
-                    .0
+                let changed = drawn
+                    .stage
                     .borrow_mut()
                     .as_mut()
                     .is_some_and(|st| frame(st, t, &canvases));
@@ -67,48 +66,50 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
                 }
                 true
             });
-            move || drop(frames)
+            move || {
+                drop(frames);
+                stage.stop();
+            }
         });
     }
     {
         let stage = (*stage).clone();
-        use_effect_with(s.draw_every, move |&n| {
-            if let Some(st) = stage.0.borrow_mut().as_mut() {
-                st.session.set_draw_every(n);
-            }
-        });
+        use_effect_with(s.draw_every, move |&n| stage.send(&ToWorker::DrawEvery(n)));
     }
 
-    let control = |f: fn(&mut DqnStage, u64)| {
-        let (stage, refresh, seed) = ((*stage).clone(), refresh.clone(), s.seed);
+    let backend = backend::choose(s.workers);
+    let on_train = {
+        let (stage, refresh, settings, backend) = (
+            (*stage).clone(),
+            refresh.clone(),
+            s.clone(),
+            backend.clone(),
+        );
         Callback::from(move |_: MouseEvent| {
-            if let Some(st) = stage.0.borrow_mut().as_mut() {
-                f(st, seed);
-            }
+            let redraw = refresh.clone();
+            stage.toggle(&settings, &backend, Rc::new(move || redraw.force_update()));
             refresh.force_update();
         })
     };
-    let on_train = control(|st, _| st.toggle_training());
     // The greedy policy's episodes start from a stream of their own, two after the seed's.
-    let on_watch = control(|st, seed| st.watch_greedy(seed.wrapping_add(2)));
+    let on_watch = {
+        let (stage, refresh, seed) = ((*stage).clone(), refresh.clone(), s.seed);
+        Callback::from(move |_: MouseEvent| {
+            stage.watch_greedy(seed.wrapping_add(2));
+            refresh.force_update();
+        })
+    };
     let on_reset = {
         let (stage, refresh, settings) = ((*stage).clone(), refresh.clone(), s.clone());
         Callback::from(move |_: MouseEvent| {
-            if let Ok(session) = DqnSession::new(
-                settings.recipe,
-                &settings.dqn,
-                settings.seed,
-                settings.draw_every,
-            ) {
-                *stage.0.borrow_mut() = Some(DqnStage::new(session));
-            }
+            let _ = stage.reset(&settings);
             refresh.force_update();
         })
     };
     let on_loaded = {
         let (stage, canvases, refresh) = ((*stage).clone(), (*canvases).clone(), refresh.clone());
         Callback::from(move |()| {
-            if let Some(st) = stage.0.borrow_mut().as_mut() {
+            if let Some(st) = stage.stage.borrow_mut().as_mut() {
                 let dark = media::prefers_dark();
                 for panel in Panel::ALL {
                     draw_panel(st, &canvases, panel, dark);
@@ -118,19 +119,19 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
         })
     };
 
-    let guard = stage.0.borrow();
+    let guard = stage.stage.borrow();
     let st = guard.as_ref();
     let training = st.is_some_and(|st| st.training);
-    let finished = st.is_some_and(|st| st.session.finished());
-    let done = st.map_or(0, |st| st.session.episodes_done());
-    let max = st.map_or(1, |st| st.session.max_episodes());
+    let finished = st.is_some_and(|st| st.run.finished());
+    let done = st.map_or(0, |st| st.run.episodes_done());
+    let max = st.map_or(1, |st| st.run.max_episodes());
     let train_label = match (finished, done) {
         (true, _) => "Training finished",
         (false, 0) => "Train",
         _ => "Resume training",
     };
-    let status = st.map(DqnStage::status).unwrap_or_default();
-    let log = st.map(|st| st.session.log().join("\n")).unwrap_or_default();
+    let status = st.map(|st| st.status()).unwrap_or_default();
+    let log = st.map(|st| st.run.log().join("\n")).unwrap_or_default();
     let c = &*canvases;
     html! {
         <article class="lesson-body dqn-lesson">
@@ -160,6 +161,7 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
                 <progress max={max.to_string()} value={done.to_string()} />
             </label>
             <p class="dqn-status" aria-live="polite">{ status }</p>
+            <p class="note dqn-backend" id="dqn-backend">{ backend.describe() }</p>
             <div class="dqn-stage">
                 <canvas ref={c.scene.clone()} class="cart-pole-canvas" role="img"
                     width={cart_pole::CANVAS_WIDTH.to_string()} height={cart_pole::CANVAS_HEIGHT.to_string()}
@@ -178,6 +180,7 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
             <h3>{ "Progress log" }</h3>
             <pre class="dqn-log" role="log" aria-label="Training log" tabindex="0">{ log }</pre>
             <DqnFiles stage={(*stage).clone()} on_loaded={on_loaded} />
+            <SeedsPanel settings={s.clone()} />
         </article>
     }
 }

@@ -1,6 +1,6 @@
 //! Painting the DQN lesson's canvases from the model's frame plan: the cart, then whichever
-//! panels the plan names (the charts, the network and the Q bars). What to draw when, and how
-//! much training a frame gets, is the model's ([`DqnStage::plan_frame`]).
+//! panels the plan names (the charts, the network and the Q bars). What to draw when is the
+//! model's ([`DqnStage::plan_frame`]); training runs elsewhere and never shares a frame.
 
 use icepole_lessons::dqn::stage::{DqnStage, FramePlan, Panel};
 use yew::NodeRef;
@@ -8,7 +8,6 @@ use yew::NodeRef;
 use crate::draw::charts::dqn as charts;
 use crate::draw::{cart_pole, network};
 use crate::platform::canvas::context_2d;
-use crate::platform::clock::now_ms;
 use crate::platform::media;
 
 /// The canvases the lesson draws on.
@@ -32,7 +31,7 @@ pub struct Canvases {
 
 /// Draws one panel.
 pub fn draw_panel(stage: &mut DqnStage, canvases: &Canvases, panel: Panel, dark: bool) {
-    let s = &stage.session;
+    let s = &stage.run;
     let canvas = |node: &NodeRef| context_2d(node).map(|(c, _)| c);
     // A failed draw leaves the canvas as it was; the numbers are in the status and log too.
     let _ = match panel {
@@ -54,9 +53,9 @@ pub fn draw_panel(stage: &mut DqnStage, canvases: &Canvases, panel: Panel, dark:
 
 fn draw_network_and_q(stage: &mut DqnStage, canvases: &Canvases, dark: bool) {
     let state = stage.shown_states().map_or([0.0; 4], |(_, now)| now);
-    let activations = stage.session.activations(state);
-    let q = stage.session.q_values(state);
-    let net = stage.session.network();
+    let activations = stage.run.activations(state);
+    let q = stage.run.q_values(state);
+    let net = stage.run.network();
     if let Some((c, ctx)) = context_2d(&canvases.network) {
         let layers: Vec<network::LayerWeights<'_>> = net
             .layers()
@@ -91,12 +90,10 @@ fn paint(stage: &mut DqnStage, canvases: &Canvases, plan: &FramePlan) {
     }
 }
 
-/// One animation frame at `timestamp`: plan, paint, then train for the rest of the frame's
-/// budget. Returns whether the DOM read-outs (status, progress, log) changed.
+/// One animation frame at `timestamp`: plan and paint. Returns whether the DOM read-outs
+/// (status, progress, log) changed.
 pub fn frame(stage: &mut DqnStage, timestamp: f64, canvases: &Canvases) -> bool {
-    let start = now_ms();
     let plan = stage.plan_frame(timestamp, !media::prefers_reduced_motion());
     paint(stage, canvases, &plan);
-    let finished = stage.train_rest_of_frame(now_ms() - start, now_ms);
-    plan.refresh || finished
+    plan.refresh
 }

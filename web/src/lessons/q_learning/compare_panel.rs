@@ -1,24 +1,41 @@
-//! Several seeds at once, slippery and firm ice side by side: the model's [`Comparison`] is
-//! worked through a few milliseconds per frame, with a progress bar, then each side's mean
-//! moving average is drawn inside its one-deviation band.
+//! Several seeds at once, slippery and firm ice side by side: the model's [`Comparison`] hands
+//! its runs to a pool of workers (or, where there are none, to the main thread between
+//! frames), with a progress bar, then each side's mean moving average is drawn inside its
+//! one-deviation band. New settings or leaving the lesson cancel a comparison under way.
 
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use icepole_lessons::q_learning::compare::{Comparison, MAX_SEEDS, Side};
+use icepole_lessons::jobs::report::JobReport;
+use icepole_lessons::jobs::request::JobRequest;
+use icepole_lessons::q_learning::compare::{Comparison, MAX_SEEDS};
 use icepole_lessons::settings::Settings;
 use icepole_lessons::stats::mean_band;
 use web_sys::{HtmlCanvasElement, HtmlInputElement};
 use yew::prelude::*;
 
 use crate::draw::charts::q_learning::draw_band;
-use crate::platform::clock::now_ms;
-use crate::platform::frame_loop::FrameLoop;
 use crate::platform::media;
+use crate::platform::workers::backend;
+use crate::platform::workers::pool::{Pool, RunList};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
 
-/// Milliseconds of work per frame (leaves room to draw at 60 fps).
-const BUDGET_MS: f64 = 9.0;
+impl RunList for Comparison {
+    fn next_request(&mut self) -> Option<(usize, JobRequest)> {
+        Comparison::next_request(self)
+    }
+
+    fn apply(&mut self, index: usize, report: JobReport) -> Result<(), String> {
+        match report {
+            JobReport::QLearningCompare(r) => Comparison::apply(self, index, r),
+            _ => Err("a comparison's worker sent another kind of report".into()),
+        }
+    }
+
+    fn fail(&mut self, index: usize, why: String) {
+        Comparison::fail(self, index, why);
+    }
+}
 
 /// Properties of [`CompareRuns`].
 #[derive(Properties, PartialEq)]
@@ -27,15 +44,29 @@ pub struct CompareRunsProps {
     pub settings: Settings,
 }
 
+/// What the panel keeps between renders: the comparison, its pool while it runs.
+#[derive(Default)]
+struct Work {
+    job: Option<Rc<RefCell<Comparison>>>,
+    pool: Option<Pool>,
+    version: u64,
+}
+
 /// The comparison panel.
 #[function_component(CompareRuns)]
 pub fn compare_runs(props: &CompareRunsProps) -> Html {
     let seeds = use_state(|| 5u32);
-    let result = use_state(|| [Side::default(), Side::default()]);
-    let progress = use_state(|| 0.0f64);
-    let running = use_state(|| false);
-    let frames = use_mut_ref(|| None::<FrameLoop>);
-    let version = use_state(|| 0u64);
+    let work = use_mut_ref(Work::default);
+    let refresh = use_force_update();
+
+    // New settings make a comparison under way another one's: cancel it (and on leaving).
+    {
+        let work = work.clone();
+        use_effect_with(props.settings.clone(), move |_| {
+            *work.borrow_mut() = Work::default();
+            move || *work.borrow_mut() = Work::default()
+        });
+    }
 
     let on_seeds = {
         let seeds = seeds.clone();
@@ -47,42 +78,46 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
         })
     };
     let on_run = {
-        let (s, seeds, result, progress, running, frames, version) = (
+        let (s, seeds, work, refresh) = (
             props.settings.clone(),
             *seeds,
-            result.clone(),
-            progress.clone(),
-            running.clone(),
-            frames.clone(),
-            version.clone(),
+            work.clone(),
+            refresh.clone(),
         );
         Callback::from(move |_: MouseEvent| {
             let (map, _) = s.map.build_or_default(s.seed);
-            let job = Rc::new(RefCell::new(Comparison::new(map, &s, seeds)));
-            running.set(true);
-            progress.set(0.0);
-            let (result, progress, running, version) = (
-                result.clone(),
-                progress.clone(),
-                running.clone(),
-                version.clone(),
-            );
-            *frames.borrow_mut() = Some(FrameLoop::start(move |_| {
-                let start = now_ms();
-                let mut j = job.borrow_mut();
-                j.work(|| now_ms() - start < BUDGET_MS);
-                progress.set(j.progress());
-                let finished = j.is_finished();
-                if finished {
-                    result.set(j.sides().clone());
-                    version.set(*version + 1);
-                    running.set(false);
-                }
-                !finished
-            }));
+            let job = Rc::new(RefCell::new(Comparison::new(&map, &s, seeds)));
+            let on_change: Rc<dyn Fn()> = {
+                let (work, refresh) = (work.clone(), refresh.clone());
+                Rc::new(move || {
+                    let mut w = work.borrow_mut();
+                    if w.job.as_ref().is_some_and(|j| j.borrow().is_finished()) {
+                        // Every worker has ended its last run: release the pool.
+                        w.pool = None;
+                        w.version += 1;
+                    }
+                    drop(w);
+                    refresh.force_update();
+                })
+            };
+            let pool = Pool::start(&backend::choose(s.workers), job.clone(), on_change);
+            let mut w = work.borrow_mut();
+            (w.job, w.pool) = (Some(job), Some(pool));
+            drop(w);
+            refresh.force_update();
         })
     };
 
+    let w = work.borrow();
+    let job = w.job.as_ref().map(|j| j.borrow());
+    let running = w.pool.is_some();
+    let progress = job.as_ref().map_or(0.0, |j| j.progress());
+    let error = job.as_ref().and_then(|j| j.error().map(str::to_string));
+    let result = job
+        .as_ref()
+        .filter(|j| j.is_finished())
+        .map(|j| j.sides())
+        .unwrap_or_default();
     let dark = media::prefers_dark();
     let episodes = props.settings.episodes as usize;
     let chart = |index: usize, title: &'static str| {
@@ -99,7 +134,7 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
         });
         html! {
             <figure>
-                <ChartCanvas id={if index == 0 { "band-slippery" } else { "band-firm" }} version={*version}
+                <ChartCanvas id={if index == 0 { "band-slippery" } else { "band-firm" }} version={w.version}
                     draw={draw} width={460} height={280} label={label.clone()} />
                 <figcaption>{ label }</figcaption>
             </figure>
@@ -111,11 +146,14 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
             <div class="copy-row">
                 <label for="compare-seeds">{ "Seeds per side" }</label>
                 <input id="compare-seeds" type="number" min="1" max={MAX_SEEDS.to_string()}
-                    value={seeds.to_string()} onchange={on_seeds} disabled={*running} />
-                <button type="button" onclick={on_run} disabled={*running}>{ "Compare" }</button>
+                    value={seeds.to_string()} onchange={on_seeds} disabled={running} />
+                <button type="button" onclick={on_run} disabled={running}>{ "Compare" }</button>
             </div>
             <label for="compare-progress" class="progress-label">{ "Comparison progress" }</label>
             <progress id="compare-progress" max="1" value={progress.to_string()} />
+            if let Some(e) = error {
+                <p class="error" role="alert">{ format!("A run could not finish: {e}") }</p>
+            }
             <div class="side-by-side">
                 { chart(0, "Slippery ice") }
                 { chart(1, "Firm ice") }

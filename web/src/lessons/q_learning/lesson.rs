@@ -52,6 +52,7 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
         mode.clone(),
         s.speed,
         key.clone(),
+        s.workers,
         refresh.clone(),
     );
 

@@ -1,0 +1,108 @@
+//! What a worker sends the page: that it is ready for messages, then its runs' reports, as
+//! bytes ([`Wire`]).
+
+use super::wire::{Reader, Wire, WireError, Writer};
+use crate::dqn::report::{DqnReport, SeedReport};
+use crate::q_learning::remote::{CompareReport, QRunReport};
+
+/// A report of the run under way.
+#[derive(Debug, Clone, PartialEq)]
+pub enum JobReport {
+    /// The DQN lesson's run.
+    Dqn(DqnReport),
+    /// One seed among many.
+    DqnSeed(SeedReport),
+    /// Q-learning's fast mode.
+    QLearningFast(QRunReport),
+    /// One run of the slippery-versus-firm comparison.
+    QLearningCompare(CompareReport),
+    /// The run could not start (a setting the core rejects), and why.
+    Rejected(String),
+}
+
+impl JobReport {
+    /// Whether this is the run's last report: it ended, or it never started.
+    pub fn is_final(&self) -> bool {
+        match self {
+            JobReport::Dqn(r) => r.finished,
+            JobReport::DqnSeed(r) => r.end.is_some(),
+            JobReport::QLearningFast(r) => r.finished,
+            JobReport::QLearningCompare(r) => r.done.is_some(),
+            JobReport::Rejected(_) => true,
+        }
+    }
+}
+
+/// A message from a worker to the page.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FromWorker {
+    /// The worker's code is loaded and it listens: messages sent before this would be lost.
+    Ready,
+    /// A report of the run under way (boxed: a report is large, and `Ready` is nothing).
+    Report(Box<JobReport>),
+}
+
+impl Wire for FromWorker {
+    fn put(&self, w: &mut Writer) {
+        let FromWorker::Report(report) = self else {
+            return w.u8(0);
+        };
+        match &**report {
+            JobReport::Dqn(r) => {
+                w.u8(1);
+                r.put(w);
+            }
+            JobReport::DqnSeed(r) => {
+                w.u8(2);
+                r.put(w);
+            }
+            JobReport::QLearningFast(r) => {
+                w.u8(3);
+                r.put(w);
+            }
+            JobReport::QLearningCompare(r) => {
+                w.u8(4);
+                r.put(w);
+            }
+            JobReport::Rejected(why) => {
+                w.u8(5);
+                w.str(why);
+            }
+        }
+    }
+
+    fn take(r: &mut Reader<'_>) -> Result<Self, WireError> {
+        let report = match r.u8()? {
+            0 => return Ok(FromWorker::Ready),
+            1 => JobReport::Dqn(DqnReport::take(r)?),
+            2 => JobReport::DqnSeed(SeedReport::take(r)?),
+            3 => JobReport::QLearningFast(QRunReport::take(r)?),
+            4 => JobReport::QLearningCompare(CompareReport::take(r)?),
+            5 => JobReport::Rejected(r.string()?),
+            _ => return Err(WireError),
+        };
+        Ok(FromWorker::Report(Box::new(report)))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ready_and_every_kind_of_report_round_trip() {
+        for message in [
+            FromWorker::Ready,
+            FromWorker::Report(Box::new(JobReport::Rejected("Cannot train.".into()))),
+            FromWorker::Report(Box::new(JobReport::QLearningCompare(CompareReport {
+                slippery: true,
+                seed: 1,
+                progress: 0.5,
+                done: None,
+            }))),
+        ] {
+            assert_eq!(FromWorker::from_bytes(&message.to_bytes()), Ok(message));
+        }
+        assert!(FromWorker::from_bytes(&[6]).is_err());
+    }
+}

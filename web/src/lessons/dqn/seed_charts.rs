@@ -1,0 +1,108 @@
+//! The small multiples of "ten seeds of each recipe": one small chart per seed, in rows of
+//! five, each with the survival of every episode so far (grey), its trailing-100 mean (blue)
+//! and the line that counts as solved (green), titled with the seed and how its run ended.
+//! Drawn with a few plain canvas calls in the chart style's colours and font and the DQN
+//! charts' series colours: twenty charts with axes and labels from the charting library
+//! would cost the page's first download about 2 KB, gzipped, for labels too small to read.
+
+use icepole_lessons::dqn::seeds::SeedRun;
+use icepole_lessons::stats::trailing_mean;
+use plotters::style::RGBColor;
+use web_sys::CanvasRenderingContext2d;
+
+use crate::draw::chart_style::ChartStyle;
+use crate::draw::charts::dqn::{EPISODE_RGB, MEAN_RGB, SOLVED_RGB};
+use crate::draw::grid::css;
+
+/// Small charts per row.
+pub const COLUMNS: usize = 5;
+/// Height of one small chart (px).
+pub const PANEL_HEIGHT: u32 = 104;
+/// Room above each chart for its title (px).
+const TITLE: f64 = 18.0;
+/// Space around each chart (px).
+const PAD: f64 = 6.0;
+
+/// The canvas height for `seeds` small charts.
+pub fn canvas_height(seeds: usize) -> u32 {
+    seeds.div_ceil(COLUMNS).max(1) as u32 * PANEL_HEIGHT
+}
+
+fn rgb(c: RGBColor) -> String {
+    css((c.0, c.1, c.2))
+}
+
+/// One line through `values` (one per episode) in the box `(x, y, w, h)` whose x axis spans
+/// `episodes` and y axis `top`.
+fn line(
+    ctx: &CanvasRenderingContext2d,
+    values: &[f64],
+    (x, y, w, h): (f64, f64, f64, f64),
+    episodes: f64,
+    top: f64,
+) {
+    ctx.begin_path();
+    for (e, &v) in values.iter().enumerate() {
+        let (px, py) = (x + w * e as f64 / episodes, y + h - h * v.min(top) / top);
+        if e == 0 {
+            ctx.move_to(px, py);
+        } else {
+            ctx.line_to(px, py);
+        }
+    }
+    ctx.stroke();
+}
+
+/// Every run of one recipe on a canvas `width` pixels wide, one small chart each; `episodes`
+/// sets the x axis (the recipe's most episodes), `solved_at` the solved line.
+pub fn draw_seed_grid(
+    ctx: &CanvasRenderingContext2d,
+    width: f64,
+    runs: &[SeedRun],
+    episodes: usize,
+    solved_at: f64,
+    dark: bool,
+) {
+    let st = ChartStyle::new(dark, width as u32);
+    let cell_w = width / COLUMNS as f64;
+    let cell_h = f64::from(PANEL_HEIGHT);
+    ctx.set_fill_style_str(&rgb(st.bg));
+    ctx.fill_rect(
+        0.0,
+        0.0,
+        width,
+        cell_h * runs.len().div_ceil(COLUMNS).max(1) as f64,
+    );
+    ctx.set_font(&format!(
+        "{}px system-ui, sans-serif",
+        st.font_px.saturating_sub(2).max(10)
+    ));
+    for (i, run) in runs.iter().enumerate() {
+        let (x0, y0) = ((i % COLUMNS) as f64 * cell_w, (i / COLUMNS) as f64 * cell_h);
+        let area = (
+            x0 + PAD,
+            y0 + TITLE,
+            cell_w - 2.0 * PAD,
+            cell_h - TITLE - PAD,
+        );
+        let span = episodes.max(run.lengths.len()).max(10) as f64;
+        let top = run.lengths.iter().copied().max().unwrap_or(0).max(200) as f64 * 1.05;
+        ctx.set_fill_style_str(&rgb(st.fg));
+        let _ = ctx.fill_text(
+            &format!("seed {}: {}", run.seed, run.short_verdict()),
+            x0 + PAD,
+            y0 + TITLE - 5.0,
+        );
+        ctx.set_line_width(1.0);
+        ctx.set_stroke_style_str(&rgb(st.fg));
+        ctx.stroke_rect(area.0, area.1, area.2, area.3);
+        let lengths: Vec<f64> = run.lengths.iter().map(|&l| f64::from(l)).collect();
+        ctx.set_stroke_style_str(&rgb(EPISODE_RGB));
+        line(ctx, &lengths, area, span, top);
+        ctx.set_stroke_style_str(&rgb(SOLVED_RGB));
+        line(ctx, &[solved_at, solved_at], area, 1.0, top);
+        ctx.set_line_width(2.0);
+        ctx.set_stroke_style_str(&rgb(MEAN_RGB));
+        line(ctx, &trailing_mean(&run.lengths, 100), area, span, top);
+    }
+}

@@ -15,7 +15,7 @@ use yew::prelude::*;
 use super::files_panel::DqnFiles;
 use super::form::DqnForm;
 use super::paint::{Canvases, draw_panel, frame};
-use super::seeds_panel::SeedsPanel;
+use super::seeds_panel::use_seeds;
 use super::stage_handle::StageHandle;
 use crate::draw::{cart_pole, network};
 use crate::lessons::props::LessonProps;
@@ -40,6 +40,7 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
     let canvases = use_state(Canvases::default);
     let build_error = use_state(|| None::<String>);
     let refresh = use_force_update();
+    let seeds = use_seeds(s);
 
     // A new run whenever the seed, the recipe or a hyperparameter changes; the old one's
     // runner is terminated, and so is this one's when the lesson closes.
@@ -180,7 +181,7 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
             <h3>{ "Progress log" }</h3>
             <pre class="dqn-log" role="log" aria-label="Training log" tabindex="0">{ log }</pre>
             <DqnFiles stage={(*stage).clone()} on_loaded={on_loaded} />
-            <SeedsPanel settings={s.clone()} />
+            { seeds.view(s) }
         </article>
     }
 }

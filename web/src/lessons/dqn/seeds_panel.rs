@@ -2,7 +2,10 @@
 //! lesson's recipe and the improved one train that many seeds each, from the lesson's seed on,
 //! spread over the workers the browser allows. Small multiples of the survival curves fill in
 //! live, each seed's result shows as it lands, and the tally says how each recipe did. Pause,
-//! resume and cancel at any moment; a new seed or setting, or leaving the lesson, cancels.
+//! resume and cancel at any moment; new settings, or leaving the lesson, cancel.
+//!
+//! A hook and a view of the DQN lesson rather than a component of its own: a component costs
+//! the page's first download another copy of Yew's lifecycle code.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -58,8 +61,9 @@ enum Phase {
 }
 
 /// Everything the panel keeps between renders.
-#[derive(Default)]
-struct Work {
+pub struct Seeds {
+    count: u64,
+    error: Option<String>,
     runs: Option<Rc<RefCell<SeedRuns>>>,
     pool: Option<Pool>,
     phase: Phase,
@@ -69,179 +73,190 @@ struct Work {
     version: u64,
 }
 
-/// Properties of [`SeedsPanel`].
-#[derive(Properties, PartialEq)]
-pub struct SeedsPanelProps {
-    /// The settings: the first seed, the learner's changes to the recipes, workers or not.
-    pub settings: Settings,
+impl Default for Seeds {
+    fn default() -> Self {
+        Seeds {
+            count: DEFAULT_SEEDS,
+            error: None,
+            runs: None,
+            pool: None,
+            phase: Phase::Idle,
+            started_at: 0.0,
+            took_ms: 0.0,
+            drawn_at: f64::NEG_INFINITY,
+            version: 0,
+        }
+    }
 }
 
-/// The "many seeds" panel.
-#[function_component(SeedsPanel)]
-pub fn seeds_panel(props: &SeedsPanelProps) -> Html {
-    let s = &props.settings;
-    let count = use_state(|| DEFAULT_SEEDS as u32);
-    let error = use_state(|| None::<String>);
-    let work = use_mut_ref(Work::default);
+/// The panel's state and a handle to redraw it.
+#[derive(Clone)]
+pub struct SeedsHandle {
+    seeds: Rc<RefCell<Seeds>>,
+    refresh: UseForceUpdateHandle,
+}
+
+/// The panel's state: new settings (and leaving the lesson) cancel the seeds and forget them,
+/// since their results belong to another experiment.
+#[hook]
+pub fn use_seeds(settings: &Settings) -> SeedsHandle {
+    let seeds = use_mut_ref(Seeds::default);
     let refresh = use_force_update();
-
-    // New settings make the old results another experiment's: cancel and forget them.
-    // Leaving the lesson cancels too.
     {
-        let work = work.clone();
-        use_effect_with(s.clone(), move |_| {
-            *work.borrow_mut() = Work::default();
-            move || *work.borrow_mut() = Work::default()
+        let seeds = seeds.clone();
+        use_effect_with(settings.clone(), move |_| {
+            let count = seeds.borrow().count;
+            *seeds.borrow_mut() = Seeds {
+                count,
+                ..Seeds::default()
+            };
+            move || seeds.borrow_mut().pool = None
         });
     }
-
-    let on_count = {
-        let (count, error) = (count.clone(), error.clone());
-        Callback::from(move |e: Event| {
-            let text = e.target_unchecked_into::<HtmlInputElement>().value();
-            match PAGE_SEEDS.parse(&text) {
-                Ok(n) => {
-                    count.set(n as u32);
-                    error.set(None);
-                }
-                Err(why) => error.set(Some(format!("Seeds of each recipe: {why}."))),
-            }
-        })
-    };
-    // Start, pause or resume, and cancel: one callback, told which.
-    let act = |which: u8| {
-        let (s, count, error, work, refresh) = (
-            s.clone(),
-            *count,
-            error.clone(),
-            work.clone(),
-            refresh.clone(),
-        );
-        Callback::from(move |_: MouseEvent| {
-            let mut w = work.borrow_mut();
-            match (which, w.phase) {
-                (0, _) => match SeedRuns::new(s.seed, u64::from(count), &s.dqn) {
-                    Err(why) => error.set(Some(format!("Cannot train these seeds: {why}."))),
-                    Ok(runs) => {
-                        error.set(None);
-                        let runs = Rc::new(RefCell::new(runs));
-                        let on_change = on_change(work.clone(), refresh.clone());
-                        w.pool = Some(Pool::start(
-                            &backend::choose(s.workers),
-                            runs.clone(),
-                            on_change,
-                        ));
-                        (w.runs, w.phase, w.started_at) = (Some(runs), Phase::Running, now_ms());
-                    }
-                },
-                (1, Phase::Running) => {
-                    w.pool.iter().for_each(Pool::pause);
-                    w.phase = Phase::Paused;
-                }
-                (1, Phase::Paused) => {
-                    w.pool.iter().for_each(Pool::resume);
-                    w.phase = Phase::Running;
-                }
-                (2, _) => (w.pool, w.phase) = (None, Phase::Cancelled),
-                _ => {}
-            }
-            drop(w);
-            refresh.force_update();
-        })
-    };
-
-    let w = work.borrow();
-    let runs = w.runs.as_ref().map(|r| r.borrow());
-    let runs = runs.as_deref();
-    let busy = matches!(w.phase, Phase::Running | Phase::Paused);
-    let dark = media::prefers_dark();
-    let grid = |recipe: Recipe| {
-        let mine = runs.map(|r| r.of(recipe)).unwrap_or_default();
-        let height = canvas_height(mine.len());
-        let mut verdicts = String::new();
-        for r in &mine {
-            verdicts.push_str(&format!(" Seed {}: {}.", r.seed, r.verdict()));
-        }
-        let name = if recipe == Recipe::Lesson {
-            "The lesson's recipe"
-        } else {
-            "The improved recipe"
-        };
-        let config = s.dqn.apply_to(recipe);
-        let draw: DrawChart = Rc::new(move |c: &HtmlCanvasElement| {
-            if let Some(ctx) = context_of(c).filter(|_| !mine.is_empty()) {
-                let width = f64::from(c.width());
-                draw_seed_grid(&ctx, width, &mine, config.episodes, config.solve_mean, dark);
-            }
-            Ok(())
-        });
-        html! {
-            <figure class="seed-grid">
-                <ChartCanvas id={format!("seeds-{}", recipe.id())} version={w.version} draw={draw}
-                    width={640} height={height}
-                    label={format!("{name}: the survival per episode of each seed.{verdicts}")} />
-                <figcaption>{ name }</figcaption>
-            </figure>
-        }
-    };
-    let phase_text = match w.phase {
-        Phase::Idle => String::new(),
-        Phase::Running => "Training the seeds.".into(),
-        Phase::Paused => "Paused: press Resume to go on.".into(),
-        Phase::Done => format!("Every seed has finished, in {:.1} s.", w.took_ms / 1000.0),
-        Phase::Cancelled => "Cancelled: no seed trains any more.".into(),
-    };
-    let phase_id = ["idle", "running", "paused", "done", "cancelled"][w.phase as usize];
-    html! {
-        <section class="widget dqn-seeds" aria-labelledby="seeds-title" data-phase={phase_id}
-            data-results={runs.map(results_attribute).unwrap_or_default()}>
-            <h3 id="seeds-title">{ "Many seeds of each recipe" }</h3>
-            if !s.embed {
-                <LessonText part="dqn/seeds" />
-            }
-            <div class="copy-row">
-                <label for="seeds-count">{ "Seeds of each recipe" }</label>
-                <input id="seeds-count" type="number" min="1" max={PAGE_SEEDS.max.to_string()}
-                    value={count.to_string()} onchange={on_count} disabled={busy} />
-                <button type="button" onclick={act(0)} disabled={busy}>
-                    { format!("Train {} seeds of each recipe", *count) }</button>
-                <button type="button" onclick={act(1)} disabled={!busy}>
-                    { if w.phase == Phase::Paused { "Resume" } else { "Pause" } }</button>
-                <button type="button" onclick={act(2)} disabled={!busy}>{ "Cancel" }</button>
-            </div>
-            if let Some(message) = (*error).clone() {
-                <p class="form-error" role="alert">{ message }</p>
-            }
-            <label class="progress-label">{ "Seeds finished" }
-                <progress max="1" value={runs.map_or(0.0, SeedRuns::progress).to_string()} />
-            </label>
-            <p class="status" id="seeds-phase" role="status">{ phase_text }</p>
-            <p class="status" id="seeds-tally">{ runs.map(SeedRuns::tally_sentence).unwrap_or_default() }</p>
-            { grid(Recipe::Lesson) }
-            { grid(Recipe::Improved) }
-        </section>
-    }
+    SeedsHandle { seeds, refresh }
 }
 
-/// What the pool calls after every report: redraws at most every [`REDRAW_MS`], and once
-/// every seed is over, notes the time taken and lets the pool go (its workers are done).
-fn on_change(work: Rc<RefCell<Work>>, refresh: UseForceUpdateHandle) -> Rc<dyn Fn()> {
-    Rc::new(move || {
-        let now = now_ms();
-        let mut w = work.borrow_mut();
-        let finished = w.runs.as_ref().is_some_and(|r| r.borrow().is_finished());
-        if !finished && now - w.drawn_at < REDRAW_MS {
-            return;
-        }
-        w.drawn_at = now;
-        w.version += 1;
-        if finished && w.phase != Phase::Done {
-            (w.phase, w.took_ms) = (Phase::Done, now - w.started_at);
-            w.pool = None;
+impl SeedsHandle {
+    /// Starts the seeds (0), pauses or resumes them (1), or cancels them (2).
+    fn act(&self, s: &Settings, which: u8) {
+        let mut w = self.seeds.borrow_mut();
+        match (which, w.phase) {
+            (0, _) => match SeedRuns::new(s.seed, w.count, &s.dqn) {
+                Err(why) => w.error = Some(format!("Cannot train these seeds: {why}.")),
+                Ok(runs) => {
+                    let runs = Rc::new(RefCell::new(runs));
+                    let backend = backend::choose(s.workers);
+                    let pool = Pool::start(&backend, runs.clone(), self.on_change());
+                    (w.error, w.runs, w.pool) = (None, Some(runs), Some(pool));
+                    (w.phase, w.started_at) = (Phase::Running, now_ms());
+                }
+            },
+            (1, Phase::Running) => {
+                w.pool.iter().for_each(Pool::pause);
+                w.phase = Phase::Paused;
+            }
+            (1, Phase::Paused) => {
+                w.pool.iter().for_each(Pool::resume);
+                w.phase = Phase::Running;
+            }
+            (2, _) => (w.pool, w.phase) = (None, Phase::Cancelled),
+            _ => {}
         }
         drop(w);
-        refresh.force_update();
-    })
+        self.refresh.force_update();
+    }
+
+    /// What the pool calls after every report: redraws at most every [`REDRAW_MS`], and once
+    /// every seed is over, notes the time taken and lets the pool go (its workers are done).
+    fn on_change(&self) -> Rc<dyn Fn()> {
+        let this = self.clone();
+        Rc::new(move || {
+            let now = now_ms();
+            let mut w = this.seeds.borrow_mut();
+            let finished = w.runs.as_ref().is_some_and(|r| r.borrow().is_finished());
+            if !finished && now - w.drawn_at < REDRAW_MS {
+                return;
+            }
+            w.drawn_at = now;
+            w.version += 1;
+            if finished && w.phase != Phase::Done {
+                (w.phase, w.took_ms, w.pool) = (Phase::Done, now - w.started_at, None);
+            }
+            drop(w);
+            this.refresh.force_update();
+        })
+    }
+
+    /// The panel.
+    pub fn view(&self, s: &Settings) -> Html {
+        let w = self.seeds.borrow();
+        let runs = w.runs.as_ref().map(|r| r.borrow());
+        let runs = runs.as_deref();
+        let busy = matches!(w.phase, Phase::Running | Phase::Paused);
+        let act = |which: u8| {
+            let (this, s) = (self.clone(), s.clone());
+            Callback::from(move |_: MouseEvent| this.act(&s, which))
+        };
+        let on_count = {
+            let this = self.clone();
+            Callback::from(move |e: Event| {
+                let text = e.target_unchecked_into::<HtmlInputElement>().value();
+                let mut w = this.seeds.borrow_mut();
+                match PAGE_SEEDS.parse(&text) {
+                    Ok(n) => (w.count, w.error) = (n, None),
+                    Err(why) => w.error = Some(format!("Seeds of each recipe: {why}.")),
+                }
+                drop(w);
+                this.refresh.force_update();
+            })
+        };
+        let status = match w.phase {
+            Phase::Idle => String::new(),
+            Phase::Running => "Training the seeds. ".into(),
+            Phase::Paused => "Paused: press Resume to go on. ".into(),
+            Phase::Done => format!("Every seed has finished, in {:.1} s. ", w.took_ms / 1000.0),
+            Phase::Cancelled => "Cancelled: no seed trains any more. ".into(),
+        } + &runs.map(SeedRuns::tally_sentence).unwrap_or_default();
+        let phase_id = ["idle", "running", "paused", "done", "cancelled"][w.phase as usize];
+        html! {
+            <section class="widget dqn-seeds" aria-labelledby="seeds-title" data-phase={phase_id}
+                data-results={runs.map(results_attribute).unwrap_or_default()}>
+                <h3 id="seeds-title">{ "Many seeds of each recipe" }</h3>
+                if !s.embed {
+                    <LessonText part="dqn/seeds" />
+                }
+                <div class="copy-row">
+                    <label for="seeds-count">{ "Seeds of each recipe" }</label>
+                    <input id="seeds-count" type="number" min="1" max={PAGE_SEEDS.max.to_string()}
+                        value={w.count.to_string()} onchange={on_count} disabled={busy} />
+                    <button type="button" onclick={act(0)} disabled={busy}>
+                        { format!("Train {} seeds of each recipe", w.count) }</button>
+                    <button type="button" onclick={act(1)} disabled={!busy}>
+                        { if w.phase == Phase::Paused { "Resume" } else { "Pause" } }</button>
+                    <button type="button" onclick={act(2)} disabled={!busy}>{ "Cancel" }</button>
+                </div>
+                if let Some(message) = w.error.clone() {
+                    <p class="form-error" role="alert">{ message }</p>
+                }
+                <label class="progress-label">{ "Seeds finished" }
+                    <progress max="1" value={runs.map_or(0.0, SeedRuns::progress).to_string()} />
+                </label>
+                <p class="status" id="seeds-status" role="status">{ status }</p>
+                { grid(runs, Recipe::Lesson, s, w.version) }
+                { grid(runs, Recipe::Improved, s, w.version) }
+            </section>
+        }
+    }
+}
+
+/// One recipe's small multiples, their seeds' results in the canvas's accessible name.
+fn grid(runs: Option<&SeedRuns>, recipe: Recipe, s: &Settings, version: u64) -> Html {
+    let mine = runs.map(|r| r.of(recipe)).unwrap_or_default();
+    let height = canvas_height(mine.len());
+    let name = if recipe == Recipe::Lesson {
+        "The lesson's recipe"
+    } else {
+        "The improved recipe"
+    };
+    let mut label = format!("{name}: the survival per episode of each seed.");
+    for r in &mine {
+        label.push_str(&format!(" Seed {}: {}.", r.seed, r.verdict()));
+    }
+    let (config, dark) = (s.dqn.apply_to(recipe), media::prefers_dark());
+    let draw: DrawChart = Rc::new(move |c: &HtmlCanvasElement| {
+        if let Some(ctx) = context_of(c).filter(|_| !mine.is_empty()) {
+            let width = f64::from(c.width());
+            draw_seed_grid(&ctx, width, &mine, config.episodes, config.solve_mean, dark);
+        }
+        Ok(())
+    });
+    html! {
+        <figure class="seed-grid">
+            <ChartCanvas id={format!("seeds-{}", recipe.id())} version={version} draw={draw}
+                width={640} height={height} label={label} />
+            <figcaption>{ name }</figcaption>
+        </figure>
+    }
 }
 
 /// Every finished seed as `recipe:seed:solved-after:episodes:steps`, each followed by a space

@@ -1,6 +1,6 @@
 // What a learner downloads, gzipped with node's zlib at level 9. The first lesson's download
 // (the page's wasm, js and css, the scripts wasm-bindgen adds as snippets) stays within
-// 300 KB; the training worker (icepole-worker*: its wasm, its js, Trunk's loader shim) is not
+// 300 KB; the training worker (icepole-worker*: its wasm and js, and worker-start.js) is not
 // part of it, since the page loads it on first use. Everything the page can load (both
 // bundles, index.html, the lesson prose in content/) stays within 600 KB.
 import { test } from 'node:test';
@@ -38,7 +38,7 @@ async function gzipped(files) {
 }
 
 const kb = (bytes) => `${(bytes / KB).toFixed(1)} KB`;
-const isWorker = (file) => path.basename(file).startsWith('icepole-worker');
+const isWorker = (file) => /^(icepole-worker|worker-start\.js)/.test(path.basename(file));
 const isCode = (file) => /\.(wasm|js|css)$/.test(file);
 
 const all = await filesUnder(distDir);

@@ -95,7 +95,7 @@ test('the improved recipe solves CartPole-v0 in 10 s at 55 fps, drawing every 10
     }
     assert.ok(await countColour(page, 'canvas.network', [33, 102, 172]) > 20, 'positive weights drawn');
     assert.ok(await countColour(page, 'canvas.network', [178, 24, 43]) > 20, 'negative weights drawn');
-    const progress = await page.locator('.dqn-lesson progress').evaluate((p) => [p.value, p.max]);
+    const progress = await page.locator('.dqn-lesson > .progress-label progress').evaluate((p) => [p.value, p.max]);
     assert.ok(progress[0] > 100 && progress[0] <= progress[1], `progress ${progress}`);
     // Watch the greedy policy: it balances, and the Q bars show a greedy (blue) bar.
     await page.getByRole('button', { name: 'Watch the greedy policy' }).click();

@@ -1,7 +1,7 @@
 //! # icepole-worker
 //!
-//! The lessons' training in a Web Worker. The page starts `icepole-worker_loader.js` (Trunk
-//! builds this crate with `data-type="worker"` and a loader shim) as a worker; once its wasm
+//! The lessons' training in a Web Worker. The page starts `worker-start.js` (`web/`) as a
+//! worker, which loads this crate's wasm (Trunk builds it with `data-type="worker"`); once it
 //! is loaded the worker says [`Ready`](icepole_lessons::jobs::report::FromWorker::Ready) and
 //! then runs the page's requests a slice at a time ([`WorkerLoop`]), yielding to its event
 //! loop between slices through a message channel so that a pause arrives within a slice.

@@ -19,8 +19,8 @@ use web_sys::{ErrorEvent, MessageEvent, Worker};
 use super::backend::{self, Backend};
 use super::main_thread;
 
-/// The worker's entry point, Trunk's loader shim next to the page.
-pub const WORKER_SCRIPT: &str = "icepole-worker_loader.js";
+/// The worker's entry point next to the page (`web/worker-start.js`).
+pub const WORKER_SCRIPT: &str = "worker-start.js";
 
 /// What a runner tells the page.
 #[derive(Debug, Clone, PartialEq)]

@@ -1,8 +1,11 @@
 #!/usr/bin/env bash
-# Times one DQN update (batch 64, 4-24-48-2, Huber, Adam) natively and in headless Chromium,
-# one right after the other, several times, and prints each pair's ratio. The two figures have to
-# come from the same minute: this machine's speed drifts by up to two times from one minute to
-# the next, which makes a ratio of figures taken at different times meaningless.
+# Times one DQN update (batch 64, 4-24-48-2, Huber, Adam) natively, in headless Chromium as the
+# page's bundle builds it (web/tests/dqn_update_timing.rs, on the page's thread) and in a Web
+# Worker as the training worker builds it (crates/icepole-worker/tests/update_timing.rs,
+# opt-level 3 for every crate), one right after the other, several times, and prints each
+# pair's ratio. The figures have to come from the same minute: this machine's speed drifts by
+# up to two times from one minute to the next, which makes a ratio of figures taken at
+# different times meaningless.
 # Usage: scripts/wasm-vs-native.sh [pairs, default 4]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,18 +19,28 @@ native() {
   "$bench" --bench nn/update_batch64_reused_tape --measurement-time 2 --warm-up-time 1 2>/dev/null |
     awk '/time:/ && !done { print $4; done = 1 }'
 }
-wasm() {
+page() {
   wasm-pack test --headless --chrome --release web --test dqn_update_timing -- --nocapture 2>&1 |
     sed -n 's/^wasm: one batch-64 update.*median \([0-9.]*\) us.*/\1/p'
 }
-wasm >/dev/null # builds the test once, so that every timed run below only runs it
+# The worker's profile (`[profile.worker]`) is the release profile at opt-level 3; wasm-pack
+# test knows only --release, so the environment gives the release profile that level.
+worker() {
+  CARGO_PROFILE_RELEASE_OPT_LEVEL=3 wasm-pack test --headless --chrome --release \
+    crates/icepole-worker --test update_timing -- --nocapture 2>&1 |
+    sed -n 's/^worker: one batch-64 update.*median \([0-9.]*\) us.*/\1/p'
+}
+# Build both tests once, so that every timed run below only runs them.
+page >/dev/null
+worker >/dev/null
 
 for _ in $(seq "$pairs"); do
   before=$(native)
-  in_wasm=$(wasm)
+  in_page=$(page)
+  in_worker=$(worker)
   after=$(native)
-  awk -v b="$before" -v w="$in_wasm" -v a="$after" 'BEGIN {
+  awk -v b="$before" -v p="$in_page" -v w="$in_worker" -v a="$after" 'BEGIN {
     n = (b + a) / 2
-    printf "native %.1f us (criterion mean, before and after)  wasm %.1f us (median of 7 rounds)  ratio %.2f\n", n, w, w / n
+    printf "native %.1f us (criterion mean, before and after)  page %.1f us (ratio %.2f)  worker %.1f us (ratio %.2f), medians of 7 rounds\n", n, p, p / n, w, w / n
   }'
 done

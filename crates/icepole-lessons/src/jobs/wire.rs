@@ -127,15 +127,21 @@ impl<'a> Reader<'a> {
         Reader { bytes }
     }
 
-    fn take<const N: usize>(&mut self) -> Result<[u8; N], WireError> {
-        let (head, rest) = self.bytes.split_at_checked(N).ok_or(WireError)?;
+    /// The next `n` bytes.
+    fn bytes(&mut self, n: usize) -> Result<&'a [u8], WireError> {
+        let (head, rest) = self.bytes.split_at_checked(n).ok_or(WireError)?;
         self.bytes = rest;
-        head.try_into().map_err(|_| WireError)
+        Ok(head)
+    }
+
+    /// The next eight bytes as a number.
+    fn word(&mut self) -> Result<u64, WireError> {
+        Ok(le(self.bytes(8)?))
     }
 
     /// One byte.
     pub fn u8(&mut self) -> Result<u8, WireError> {
-        Ok(self.take::<1>()?[0])
+        Ok(self.bytes(1)?[0])
     }
 
     /// A yes or no.
@@ -149,22 +155,22 @@ impl<'a> Reader<'a> {
 
     /// Four bytes.
     pub fn u32(&mut self) -> Result<u32, WireError> {
-        Ok(u32::from_le_bytes(self.take()?))
+        Ok(le(self.bytes(4)?) as u32)
     }
 
     /// Eight bytes.
     pub fn u64(&mut self) -> Result<u64, WireError> {
-        Ok(u64::from_le_bytes(self.take()?))
+        self.word()
     }
 
     /// A count or an index; one too large for this machine is an error.
     pub fn usize(&mut self) -> Result<usize, WireError> {
-        usize::try_from(self.u64()?).map_err(|_| WireError)
+        usize::try_from(self.word()?).map_err(|_| WireError)
     }
 
     /// A float from its bits.
     pub fn f64(&mut self) -> Result<f64, WireError> {
-        Ok(f64::from_bits(self.u64()?))
+        self.word().map(f64::from_bits)
     }
 
     /// A list's length, checked against the bytes left for items of `item_bytes` each.
@@ -179,24 +185,30 @@ impl<'a> Reader<'a> {
     /// A string.
     pub fn string(&mut self) -> Result<String, WireError> {
         let n = self.len(1)?;
-        let (head, rest) = self.bytes.split_at(n);
-        self.bytes = rest;
-        String::from_utf8(head.to_vec()).map_err(|_| WireError)
+        let text = self.bytes(n)?;
+        String::from_utf8(text.to_vec()).map_err(|_| WireError)
     }
 
-    /// Floats.
+    /// Floats. (Whole lists are read without a check per item: less of the page's wasm.)
     pub fn f64s(&mut self) -> Result<Vec<f64>, WireError> {
-        self.list(8, Reader::f64)
+        let n = self.len(8)?;
+        let words = self.bytes(n * 8)?.chunks_exact(8);
+        Ok(words.map(|w| f64::from_bits(le(w))).collect())
     }
 
     /// Whole numbers.
     pub fn u32s(&mut self) -> Result<Vec<u32>, WireError> {
-        self.list(4, Reader::u32)
+        let n = self.len(4)?;
+        Ok(self.bytes(n * 4)?.chunks_exact(4).map(|w| le(w) as u32).collect())
     }
 
     /// CartPole states.
     pub fn states(&mut self) -> Result<Vec<[f64; 4]>, WireError> {
-        self.list(32, |r| Ok([r.f64()?, r.f64()?, r.f64()?, r.f64()?]))
+        let n = self.len(32)?;
+        let states = self.bytes(n * 32)?.chunks_exact(32);
+        Ok(states
+            .map(|s| [0, 8, 16, 24].map(|i| f64::from_bits(le(&s[i..i + 8]))))
+            .collect())
     }
 
     /// Strings.
@@ -239,6 +251,11 @@ impl<'a> Reader<'a> {
             Err(WireError)
         }
     }
+}
+
+/// A little-endian whole number from up to eight bytes.
+fn le(bytes: &[u8]) -> u64 {
+    bytes.iter().rev().fold(0, |n, &b| n << 8 | u64::from(b))
 }
 
 /// A value that goes between the page and a worker as bytes.

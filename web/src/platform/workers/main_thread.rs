@@ -1,8 +1,13 @@
 //! The worker's code on the page's main thread, for where workers are unavailable: a small
-//! script (`main_thread.js`) adds the worker's module to the page on first use and gives each
-//! run an object that behaves like a `Worker` (the same messages, replies from a later task,
-//! `terminate`), whose slices run between frames. The runner treats it as a worker, so both
-//! paths share one transport, and nothing of the trainer is in the page's own bundle.
+//! script (`main_thread.js`) adds the worker's module to the page on first use (its
+//! `icepole-worker.js`, wasm-bindgen's no-modules build, whose `wasm_bindgen` is a global
+//! `let`) and gives each run an object that behaves like a `Worker` to the runner:
+//! `postMessage` hands the message to a `JobLoop` of the run's own, whose replies arrive from a
+//! later task as a worker's would (never inside the sender's call); once per animation frame
+//! the loop runs a slice within the frame budget it keeps itself and posts the report;
+//! `terminate` frees the loop; a failure to load arrives as an `error` event. Both paths share
+//! one transport, and nothing of the trainer is in the page's own bundle. The script is kept
+//! short, since it is part of the first download.
 
 use wasm_bindgen::prelude::*;
 use web_sys::Worker;

@@ -1,8 +1,8 @@
-// What a learner downloads, gzipped with node's zlib at level 9. The first lesson's download
-// (the page's wasm, js and css, the scripts wasm-bindgen adds as snippets) stays within
-// 300 KB; the training worker (icepole-worker*: its wasm and js, and worker-start.js) is not
-// part of it, since the page loads it on first use. Everything the page can load (both
-// bundles, index.html, the lesson prose in content/) stays within 600 KB.
+// The downloads' budgets: what the first lesson needs (the page, its main bundle, the scripts
+// wasm-bindgen adds to it as snippets, its styles and the opening lesson's text) within 300 KB
+// gzipped, and the whole app (every file the page can load: the second bundle, the training
+// worker, every lesson's text, the Python templates) within 600 KB. The training worker
+// (icepole-worker*, worker-start.js) loads on first use, so it is not in the first download.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readdir, readFile } from 'node:fs/promises';
@@ -11,56 +11,54 @@ import { gzipSync } from 'node:zlib';
 import { distDir } from '../harness.mjs';
 
 const KB = 1024;
-const firstDownloadBudget = 300 * KB;
-const wholeAppBudget = 600 * KB;
 
 /** Every file below `dir`, as paths relative to it. */
-async function filesUnder(dir, prefix = '') {
+async function files(dir, prefix = '') {
   const out = [];
   for (const entry of await readdir(path.join(dir, prefix), { withFileTypes: true })) {
     const relative = path.join(prefix, entry.name);
-    if (entry.isDirectory()) out.push(...await filesUnder(dir, relative));
+    if (entry.isDirectory()) out.push(...await files(dir, relative));
     else out.push(relative);
   }
   return out;
 }
 
-async function gzipped(files) {
-  const sizes = [];
-  let total = 0;
-  for (const file of files) {
-    const raw = await readFile(path.join(distDir, file));
-    const gz = gzipSync(raw, { level: 9 }).length;
-    total += gz;
-    sizes.push({ file, raw: raw.length, gz });
-  }
-  return { total, sizes };
-}
-
+const gzipped = async (file) => gzipSync(await readFile(path.join(distDir, file)), { level: 9 }).length;
 const kb = (bytes) => `${(bytes / KB).toFixed(1)} KB`;
 const isWorker = (file) => /^(icepole-worker|worker-start\.js)/.test(path.basename(file));
-const isCode = (file) => /\.(wasm|js|css)$/.test(file);
 
-const all = await filesUnder(distDir);
-const firstDownload = all.filter((f) => isCode(f) && !isWorker(f)
-  && (!f.includes(path.sep) || f.startsWith(`snippets${path.sep}`)));
-const worker = all.filter(isWorker);
+async function total(list, lines) {
+  let sum = 0;
+  for (const file of list) {
+    const size = await gzipped(file);
+    sum += size;
+    lines?.push(`${file}: ${kb(size)} gzipped`);
+  }
+  return sum;
+}
 
-test('the first lesson\'s download is 300 KB or less gzipped, the worker not in it', async () => {
-  assert.ok(firstDownload.some((f) => f.endsWith('.wasm')), `no wasm in ${distDir}: ${all}`);
+test('the first lesson needs 300 KB or less gzipped, the whole app 600 KB or less', async () => {
+  const all = await files(distDir);
+  const html = (await readFile(path.join(distDir, 'index.html'))).toString();
+  // The page names its main bundle and styles; the opening lesson (the MDP) fetches its text.
+  const named = all.filter((f) => /\.(wasm|js|css)$/.test(f)
+    && (html.includes(f) || html.includes(path.basename(f).replace('_bg.wasm', ''))));
+  assert.ok(named.some((f) => f.endsWith('.wasm')), `index.html names no wasm: ${named}`);
+  assert.ok(!named.some((f) => f.startsWith('icepole-more')), 'the second bundle must not load with the page');
+  assert.ok(!named.some(isWorker), 'the training worker must not load with the page');
+  const snippets = all.filter((f) => f.startsWith(`snippets${path.sep}`));
+  const first = [...new Set(['index.html', ...named, ...snippets,
+    ...all.filter((f) => f.startsWith(path.join('content', 'mdp')))])];
+  const lines = [];
+  const firstTotal = await total(first, lines);
+  const worker = all.filter(isWorker);
   assert.ok(worker.some((f) => f.endsWith('_bg.wasm')), `no worker wasm in ${distDir}: ${all}`);
-  const { total, sizes } = await gzipped(firstDownload);
-  const w = await gzipped(worker);
-  const lines = (list) => list.map((s) => `${s.file}: ${kb(s.raw)} raw, ${kb(s.gz)} gzipped`).join('\n  ');
-  console.log(`[perf] bundle (first download): ${kb(total)} gzipped\n  ${lines(sizes)}`);
-  console.log(`[perf] worker bundle (loaded on first use): ${kb(w.total)} gzipped\n  ${lines(w.sizes)}`);
-  assert.ok(total <= firstDownloadBudget, `the first download is ${kb(total)} gzipped, over 300 KB`);
-});
-
-test('everything the page can load is 600 KB or less gzipped', async () => {
-  const { total } = await gzipped(all);
-  const content = await gzipped(all.filter((f) => f.startsWith(`content${path.sep}`)));
-  console.log(`[perf] whole app (${all.length} files, content/ ${kb(content.total)} of it): ${kb(total)} gzipped`);
-  assert.ok(content.total > 0, 'the lesson prose is in dist/content');
-  assert.ok(total <= wholeAppBudget, `the whole app is ${kb(total)} gzipped, over 600 KB`);
+  const workerLines = [];
+  const workerTotal = await total(worker, workerLines);
+  const appTotal = await total(all);
+  console.log(`[perf] first lesson's download: ${kb(firstTotal)} gzipped\n  ${lines.join('\n  ')}`);
+  console.log(`[perf] training worker (loaded on first use): ${kb(workerTotal)} gzipped\n  ${workerLines.join('\n  ')}`);
+  console.log(`[perf] whole app: ${kb(appTotal)} gzipped over ${all.length} files`);
+  assert.ok(firstTotal <= 300 * KB, `the first lesson's download is ${kb(firstTotal)} gzipped, over 300 KB`);
+  assert.ok(appTotal <= 600 * KB, `the whole app is ${kb(appTotal)} gzipped, over 600 KB`);
 });

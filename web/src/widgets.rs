@@ -3,6 +3,7 @@
 //! canvases. A widget knows nothing of any one lesson.
 
 pub mod chart_canvas;
+pub mod code_panel;
 pub mod hyper_fields;
 pub mod lake_canvas;
 pub mod lake_fields;
@@ -10,5 +11,6 @@ pub mod lesson_text;
 pub mod nav;
 pub mod notices;
 pub mod play_controls;
+pub mod settings_bar;
 pub mod share;
 pub mod speed_field;

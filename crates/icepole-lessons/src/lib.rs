@@ -9,21 +9,27 @@
 //! One module per lesson, in teaching order, plus what they share:
 //! - [`settings`]: the lesson on screen, the seed, the map and the hyperparameters, and the
 //!   URL query they live in;
-//! - [`mdp`], [`frozen_lake`], [`q_learning`], [`cart_pole`], [`dqn`]: the lessons;
+//! - [`mdp`], [`frozen_lake`], [`planning`], [`q_learning`], [`cliff_walking`], [`cart_pole`],
+//!   [`dqn`]: the lessons;
 //! - [`grid_picture`]: what a FrozenLake canvas shows;
 //! - [`animation`]: turning frame timestamps into simulation steps and time budgets;
 //! - [`stats`]: the summaries the charts plot;
 //! - [`files`]: the formats of saved runs and exported Q-tables;
 //! - [`jobs`]: training in a worker: the page's requests, the worker's reports, its loop.
+//! - [`python`]: each run as a Python script on Gymnasium and NumPy that prints what the page
+//!   printed.
 
 pub mod animation;
 pub mod cart_pole;
+pub mod cliff_walking;
 pub mod dqn;
 pub mod files;
 pub mod frozen_lake;
 pub mod grid_picture;
 pub mod jobs;
 pub mod mdp;
+pub mod planning;
+pub mod python;
 pub mod q_learning;
 pub mod settings;
 pub mod stats;

@@ -9,5 +9,6 @@ pub mod fast_job;
 pub mod lab;
 pub mod remote;
 pub mod remote_run;
+pub mod optimum;
 pub mod training;
 pub mod view;

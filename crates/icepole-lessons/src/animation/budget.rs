@@ -45,7 +45,7 @@ impl FrameBudget {
         self.budget_ms
     }
 
-    /// What is left for work after `spent_ms` of drawing, never less than [`MIN_WORK_MS`].
+    /// What is left for work after `spent_ms` of drawing, never less than `MIN_WORK_MS`.
     pub fn left_after(&self, spent_ms: f64) -> f64 {
         (self.budget_ms - spent_ms).max(MIN_WORK_MS)
     }

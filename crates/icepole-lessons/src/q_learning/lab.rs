@@ -3,8 +3,9 @@
 //! what one animation frame does to them: so many steps at the chosen speed.
 
 use icepole::agents::{QTable, QUpdate};
-use icepole::env::frozen_lake::{Direction, Map};
+use icepole::env::frozen_lake::{Direction, FrozenLake, Map};
 
+use super::optimum::{Optimum, OptimumSearch};
 use super::remote::{QRunReport, QRunSpec};
 use super::remote_run::RemoteRun;
 use super::training::Training;
@@ -60,6 +61,8 @@ pub struct Lab {
     spec: QRunSpec,
     /// The fast mode's run, while it is ahead of the page's own.
     remote: Option<RemoteRun>,
+    /// Value iteration's optimum for the lake and discount, found once, in slices.
+    optimum: OptimumSearch,
 }
 
 /// What the lesson shows of the run: the page's own, or the fast mode's while it is ahead.
@@ -88,6 +91,7 @@ impl Lab {
     /// A fresh run on `map` with `settings`, showing the table `restored` (from the saved run
     /// of the same settings, say) until training starts.
     pub fn new(map: Map, settings: &Settings, restored: Option<Snapshot>) -> Lab {
+        let lake = FrozenLake::new(map.clone(), settings.slippery);
         Lab {
             spec: QRunSpec::of(&map, settings.slippery, settings.seed, settings),
             training: Training::new(map, settings.slippery, settings.seed, settings),
@@ -95,7 +99,24 @@ impl Lab {
             chart_version: 0,
             charted_at: 0,
             remote: None,
+            optimum: OptimumSearch::new(&lake, settings.gamma),
         }
+    }
+
+    /// Works on the optimum while `keep_going()` says so; `true` once it is found (the
+    /// charts are then due for a redraw with its line).
+    pub fn work_on_optimum(&mut self, keep_going: impl FnMut() -> bool) -> bool {
+        let was_found = self.optimum.found().is_some();
+        let found = self.optimum.work(keep_going).is_some();
+        if found && !was_found {
+            self.chart_version += 1;
+        }
+        found
+    }
+
+    /// Value iteration's answer for the lake and discount, once found.
+    pub fn optimum(&self) -> Option<&Optimum> {
+        self.optimum.found()
     }
 
     /// Starts the run over from its seed, forgetting any snapshot and the fast mode's run.

@@ -6,6 +6,7 @@ use icepole::agents::QUpdate;
 use icepole::env::frozen_lake::{Direction, Map, Tile};
 
 use super::lab::Lab;
+use super::optimum::Optimum;
 use crate::grid_picture::GridPicture;
 use crate::stats::{WINDOW, moving_average};
 
@@ -25,8 +26,12 @@ pub struct QLearningView {
     pub update: Option<QUpdate>,
     /// Why these settings cannot be trained, if they cannot.
     pub error: Option<String>,
-    /// Value iteration's optimal expected discounted return from the start.
+    /// Value iteration's optimal expected discounted return from the start, once found.
     pub optimum: Option<f64>,
+    /// The optimum line's legend (it says when the value is only an estimate).
+    pub optimum_legend: Option<String>,
+    /// Why there is no optimum line, when there cannot be one.
+    pub no_optimum: Option<String>,
     /// Episodes per tenth of the planned run.
     pub bucket: usize,
     /// Goals reached in each tenth so far.
@@ -55,10 +60,8 @@ impl QLearningView {
         let mut picture = GridPicture::of(map);
         let bucket = (planned / TENTHS).max(1);
         let origin = lab.snapshot.as_ref().map(|s| s.origin.clone());
-        let Ok(t) = &lab.training else {
-            return QLearningView::rejected(lab, picture, bucket, origin);
-        };
-        // The run on screen: the page's own, or the fast mode's while a worker is ahead.
+        // The run on screen: the page's own, or the fast mode's while a worker is ahead (none
+        // when the settings were rejected).
         let Some(shown) = lab.shown() else {
             return QLearningView::rejected(lab, picture, bucket, origin);
         };
@@ -74,12 +77,18 @@ impl QLearningView {
         picture.q = Some(q);
         picture.updated = update.map(|u| (u.state, u.action));
         let counts = goal_counts(&returns, planned, TENTHS);
+        let optimum = lab.optimum();
         QLearningView {
             picture,
             progress: shown.progress,
             update,
             error: None,
-            optimum: t.optimum,
+            optimum: optimum.and_then(Optimum::value),
+            optimum_legend: optimum.and_then(Optimum::legend),
+            no_optimum: match optimum {
+                Some(Optimum::Unavailable(why)) => Some(why.clone()),
+                _ => None,
+            },
             bucket,
             counts,
             returns,
@@ -96,6 +105,8 @@ impl QLearningView {
             update: None,
             error: lab.training.as_ref().err().cloned(),
             optimum: None,
+            optimum_legend: None,
+            no_optimum: None,
             bucket,
             counts: vec![0; TENTHS],
             origin,
@@ -113,7 +124,7 @@ impl QLearningView {
                 .map(|a| format!(" Moving average of the return: {a:.3}."))
                 .unwrap_or_default(),
             self.optimum
-                .map(|o| format!(" Optimum: {o:.3}."))
+                .map(|o| format!(" Optimum (expected discounted return): {o:.3}."))
                 .unwrap_or_default(),
         )
     }

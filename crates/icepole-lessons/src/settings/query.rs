@@ -3,7 +3,9 @@
 //! Every value that cannot be used gets a [`Notice`] naming the value actually in use.
 
 use super::lesson::Lesson;
+use super::lesson_defaults::LEARNING_KEYS;
 use super::map_choice::MapChoice;
+use super::plan_choice::{PlanMethod, PlanProblem};
 use super::{Settings, limits};
 use crate::dqn::params::{DRAW_EVERY_MAX, DqnParam, Recipe};
 
@@ -67,6 +69,7 @@ pub fn parse(pairs: &[(String, String)]) -> Parsed {
     // use are known.
     let mut rejected = Vec::new();
     let mut accepted: Vec<(usize, &str)> = Vec::new();
+    let mut widget = None;
     for (index, (name, value)) in pairs.iter().enumerate() {
         let v = value.trim();
         let ok = match name.as_str() {
@@ -86,10 +89,22 @@ pub fn parse(pairs: &[(String, String)]) -> Parsed {
             "speed" => int_in(v, limits::SPEED).map(|x| s.speed = x).is_some(),
             "embed" => parse_bool(v).map(|b| s.embed = b).is_some(),
             "workers" => parse_bool(v).map(|b| s.workers = b).is_some(),
+            "present" => parse_bool(v).map(|b| s.present = b).is_some(),
+            // Checked against the lesson's widgets once the lesson is known.
+            "widget" => {
+                widget = Some((index, v));
+                true
+            }
             "recipe" => Recipe::from_id(v).map(|r| s.recipe = r).is_some(),
             "draw_every" => int_in(v, (1, DRAW_EVERY_MAX))
                 .map(|n| s.draw_every = n)
                 .is_some(),
+            "epsilon" => in_range(v, limits::EPSILON.0, limits::EPSILON.1, true)
+                .map(|x| s.epsilon = x)
+                .is_some(),
+            "seeds" => int_in(v, limits::SEEDS).map(|n| s.seeds = n).is_some(),
+            "method" => PlanMethod::from_id(v).map(|m| s.method = m).is_some(),
+            "problem" => PlanProblem::from_id(v).map(|p| s.problem = p).is_some(),
             key => match DqnParam::from_key(key) {
                 Some(param) => param.parse(v).map(|x| s.dqn.set(param, x)).is_ok(),
                 None => continue,
@@ -102,6 +117,19 @@ pub fn parse(pairs: &[(String, String)]) -> Parsed {
             slot.0 = index;
         } else {
             accepted.push((index, name.as_str()));
+        }
+    }
+    if let Some((index, name)) = widget {
+        match s.lesson.widgets().iter().find(|w| **w == name) {
+            Some(w) => s.widget = Some(*w),
+            None => rejected.push((index, NoticeReason::Invalid)),
+        }
+    }
+    // The learning settings the link did not give are the lesson's own.
+    let defaults = s.lesson.learning_defaults();
+    for key in LEARNING_KEYS {
+        if !accepted.iter().any(|(_, name)| *name == key) {
+            s.take_default(key, defaults);
         }
     }
     rejected.sort_by_key(|(index, _)| *index);
@@ -132,6 +160,12 @@ fn used_value(name: &str, s: &Settings, has_seed: bool) -> String {
         "draw_every" => s.draw_every.to_string(),
         "embed" => u8::from(s.embed).to_string(),
         "workers" => u8::from(s.workers).to_string(),
+        "present" => u8::from(s.present).to_string(),
+        "widget" => "none: the whole lesson".into(),
+        "epsilon" => s.epsilon.to_string(),
+        "seeds" => s.seeds.to_string(),
+        "method" => s.method.id().into(),
+        "problem" => s.problem.id().into(),
         key => match DqnParam::from_key(key) {
             Some(param) => s
                 .dqn
@@ -189,11 +223,33 @@ impl Settings {
             out.push(("draw_every", self.draw_every.to_string()));
         }
         out.extend(self.dqn.to_pairs());
+        // Likewise the CliffWalking and planning lessons' own keys.
+        let default = Settings::default();
+        let cliff = self.lesson == Lesson::CliffWalking;
+        if cliff || self.epsilon != default.epsilon {
+            out.push(("epsilon", self.epsilon.to_string()));
+        }
+        if cliff || self.seeds != default.seeds {
+            out.push(("seeds", self.seeds.to_string()));
+        }
+        let planning = self.lesson == Lesson::Planning;
+        if planning || self.method != default.method {
+            out.push(("method", self.method.id().to_string()));
+        }
+        if planning || self.problem != default.problem {
+            out.push(("problem", self.problem.id().to_string()));
+        }
         if self.embed {
             out.push(("embed", "1".into()));
         }
         if !self.workers {
             out.push(("workers", "0".into()));
+        }
+        if let Some(widget) = self.widget {
+            out.push(("widget", widget.into()));
+        }
+        if self.present {
+            out.push(("present", "1".into()));
         }
         out
     }

@@ -7,18 +7,21 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use icepole_lessons::files::saved_run::{self, SavedRun};
+use icepole_lessons::python::q_learning::values as python_values;
+use icepole_lessons::python::{Tag, templates::Q_LEARNING};
 use icepole_lessons::q_learning::lab::{Lab, Mode, Snapshot};
 use icepole_lessons::q_learning::view::QLearningView;
 use yew::prelude::*;
 
 use super::compare_panel::CompareRuns;
 use super::files_panel::QFiles;
-use super::training_loop::{save, use_training_loop};
+use super::training_loop::{save, use_optimum_search, use_training_loop};
 use super::update_panel::QUpdatePanel;
 use crate::draw::charts::q_learning::{draw_goal_counts, draw_returns};
 use crate::lessons::props::LessonProps;
 use crate::platform::{media, storage};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
+use crate::widgets::code_panel::CodePanel;
 use crate::widgets::hyper_fields::HyperFields;
 use crate::widgets::lake_canvas::LakeCanvas;
 use crate::widgets::lake_fields::{LakeFields, use_map_notice};
@@ -34,17 +37,25 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
     use_map_notice(&s, map_error, props.on_notice.clone());
     let map_text = map.to_string();
     let key = saved_run::run_key(&s, &map_text);
-    let lab = {
+    let restore = {
         let (map, s, key) = (map.clone(), s.clone(), key.clone());
         use_memo(key, move |key| {
             let cells = map.len();
-            let restored = storage::load(saved_run::KEY)
-                .and_then(|text| SavedRun::from_json(&text, key, cells))
-                .and_then(|run| Snapshot::restored(run, cells));
-            Rc::new(RefCell::new(Lab::new(map, &s, restored)))
+            // A stored run that cannot be read is reported and left as it is.
+            let (restored, unreadable) =
+                match storage::load(saved_run::KEY).map(|text| SavedRun::read(&text, key, cells)) {
+                    Some(Ok(run)) => (run.and_then(|run| Snapshot::restored(run, cells)), None),
+                    Some(Err(why)) => (None, Some(why)),
+                    None => (None, None),
+                };
+            (
+                Rc::new(RefCell::new(Lab::new(map, &s, restored))),
+                unreadable,
+            )
         })
     };
-    let lab: Rc<RefCell<Lab>> = (*lab).clone();
+    let lab: Rc<RefCell<Lab>> = restore.0.clone();
+    let unreadable = restore.1.clone();
     let mode = use_state(|| Mode::Idle);
     let refresh = use_force_update();
     use_training_loop(
@@ -55,6 +66,7 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
         s.workers,
         refresh.clone(),
     );
+    use_optimum_search(lab.clone(), key.clone(), refresh.clone());
 
     let start = |next: Mode| {
         let (lab, mode) = (lab.clone(), mode.clone());
@@ -107,6 +119,22 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
     drop(l);
 
     let summary = view.summary(episodes);
+    let (active, values) = match view.update {
+        Some(u) => (
+            Some(Tag::Update),
+            vec![
+                ("s".to_string(), u.state.to_string()),
+                ("a".to_string(), u.action.to_string()),
+                ("r".to_string(), u.reward.to_string()),
+                ("s1".to_string(), u.next_state.to_string()),
+                (
+                    "Q[s, a]".to_string(),
+                    format!("{:.4} -> {:.4}", u.old_q, u.new_q),
+                ),
+            ],
+        ),
+        None => (None, Vec::new()),
+    };
     let dark = media::prefers_dark();
     let returns = Rc::new(view.returns.clone());
     let draw_returns_fn: DrawChart = {
@@ -117,14 +145,15 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
         let (counts, bucket) = (view.counts.clone(), view.bucket);
         Rc::new(move |c| draw_goal_counts(c, &counts, bucket, dark))
     };
-    let embed = s.embed;
+    let embed = s.is_embedded();
     html! {
         <article class="lesson-body q-learning">
             if !embed {
                 <h2>{ "Q-learning" }</h2>
                 <LessonText part="qlearning/intro" />
             }
-            <div class="widget q-widget">
+            if s.shows("training") {
+            <div class="widget q-widget" data-widget="training">
                 <div class="q-grid-and-numbers">
                     <LakeCanvas picture={view.picture.clone()} label={view.grid_label(&map)}
                         size={if map.cols() > 4 { 560 } else { 420 }} id="q-canvas" />
@@ -140,6 +169,8 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
                     data-episodes={view.returns.len().to_string()}>{ format!("{:.0}%", view.progress * 100.0) }</progress>
                 <p class="status" id="q-summary" role="status">{ summary.clone() }</p>
                 if let Some(o) = view.origin.clone() { <p class="note" id="q-origin">{ format!("Showing a Q-table {o}. Train starts a fresh run from the seed.") }</p> }
+                if let Some(why) = unreadable { <p class="note" id="q-unreadable">{ format!("The run stored in this browser could not be read ({why}); it was left as it is, and a new run replaces it when you train.") }</p> }
+                if let Some(why) = view.no_optimum.clone() { <p class="note" id="q-no-optimum">{ format!("No optimum line: {why}.") }</p> }
                 if let Some(e) = view.error.clone() { <p class="error" role="alert">{ format!("These settings cannot be trained: {e}.") }</p> }
                 <SpeedField settings={s.clone()} on_change={props.on_change.clone()} />
                 <div class="charts">
@@ -148,15 +179,21 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
                     <ChartCanvas id="goals-chart" version={chart_version} draw={draw_counts_fn}
                         label={view.counts_label()} />
                 </div>
+                <CodePanel id="q-code" template={Q_LEARNING} values={python_values(&map, &s)}
+                    {active} live={values}
+                    file_name={format!("icepole-qlearning-seed-{}.py", s.seed)} />
                 <QFiles q={table} returns={returns} map_text={map_text.clone()}
                     slippery={s.slippery} seed={s.seed} on_import={on_import} />
             </div>
             <HyperFields settings={s.clone()} on_change={props.on_change.clone()} disabled={running} />
             <LakeFields settings={s.clone()} on_change={props.on_change.clone()} disabled={running} />
+            }
             if !embed {
                 <LessonText part="qlearning/seeds" />
             }
-            <CompareRuns settings={s.clone()} />
+            if s.shows("compare") {
+                <CompareRuns settings={s.clone()} />
+            }
         </article>
     }
 }

@@ -1,0 +1,132 @@
+//! The DQN lesson's recipe in PyTorch. A DQN run cannot be replayed bit for bit in PyTorch
+//! (float32 against icepole's f64, and PyTorch's own initialisation and sampling), so this
+//! script is the same recipe in law, not in bits; it says so. Every setting is written out from
+//! the recipe's [`DqnConfig`], so the script cannot drift from the page.
+
+use icepole::agents::dqn::{
+    DqnConfig, EpsilonSchedule, LossKind, LossScope, Sampling, TargetNetwork, TrainSchedule,
+};
+
+use super::script::float;
+
+fn py_bool(b: bool) -> &'static str {
+    if b { "True" } else { "False" }
+}
+
+/// The settings block: one constant per choice the recipe makes.
+fn settings(c: &DqnConfig, seed: u64) -> String {
+    let hidden: Vec<String> = c.hidden.iter().map(ToString::to_string).collect();
+    let (every, learning_starts) = match c.train {
+        TrainSchedule::AfterEachEpisode => (0, 0),
+        TrainSchedule::EverySteps {
+            every,
+            learning_starts,
+        } => (every, learning_starts),
+    };
+    let epsilon = match c.epsilon {
+        EpsilonSchedule::LessonLogDecay { min, decay } => format!(
+            "EPSILON = \"lesson\"  # max(MIN, min(eps, 1 - log10((e + 1) * DECAY))) per episode e\nEPSILON_MIN = {}\nEPSILON_DECAY = {}",
+            float(min),
+            float(decay)
+        ),
+        EpsilonSchedule::LinearPerStep { start, end, steps } => format!(
+            "EPSILON = \"linear\"  # from START to END over STEPS environment steps\nEPSILON_START = {}\nEPSILON_END = {}\nEPSILON_STEPS = {steps}",
+            float(start),
+            float(end)
+        ),
+    };
+    let (target, tau, copy_every) = match c.target_network {
+        TargetNetwork::None => ("None", 0.0, 0),
+        TargetNetwork::Hard { every } => ("\"hard\"", 1.0, every),
+        TargetNetwork::Soft { tau } => ("\"soft\"", tau, 0),
+    };
+    let (loss, delta) = match c.loss {
+        LossKind::Mse => ("\"mse\"", 1.0),
+        LossKind::Huber { delta } => ("\"huber\"", delta),
+    };
+    format!(
+        "SEED = {seed}
+HIDDEN = [{hidden}]
+EPISODES = {episodes}
+MAX_EPISODE_STEPS = {max_steps}  # CartPole-v0
+GAMMA = {gamma}
+LEARNING_RATE = {lr}
+BATCH_SIZE = {batch}
+REPLAY_CAPACITY = {capacity}
+SAMPLE_WITH_REPLACEMENT = {with_replacement}
+TRAIN_EVERY = {every}  # 0: one update after each episode, as the lesson's code
+LEARNING_STARTS = {learning_starts}
+{epsilon}
+LOSS = {loss}
+HUBER_DELTA = {delta}
+LOSS_ON_TAKEN_ACTION_ONLY = {taken}
+TARGET_NETWORK = {target}  # None: targets from the network being trained
+TAU = {tau}
+COPY_EVERY = {copy_every}
+DOUBLE_DQN = {double}
+BOOTSTRAP_ON_TRUNCATION = {bootstrap}
+MAX_GRAD_NORM = {grad_norm}
+SOLVE_MEAN = {solve_mean}
+SOLVE_WINDOW = {solve_window}",
+        hidden = hidden.join(", "),
+        episodes = c.episodes,
+        max_steps = c.max_episode_steps,
+        gamma = float(c.gamma),
+        lr = float(c.learning_rate),
+        batch = c.batch_size,
+        capacity = c.replay_capacity,
+        with_replacement = py_bool(c.sampling == Sampling::WithReplacement),
+        taken = py_bool(c.loss_scope == LossScope::TakenAction),
+        tau = float(tau),
+        double = py_bool(c.double_dqn),
+        bootstrap = py_bool(c.bootstrap_on_truncation),
+        grad_norm = c.max_grad_norm.map_or("None".to_string(), float),
+        solve_mean = float(c.solve_mean),
+        solve_window = c.solve_window,
+        delta = float(delta),
+    )
+}
+
+/// The values of the DQN template (`python/dqn.py`) for the recipe `config`, named `recipe`,
+/// seeded with `seed`.
+pub fn values(config: &DqnConfig, recipe: &str, seed: u64) -> Vec<(&'static str, String)> {
+    vec![
+        ("RECIPE", recipe.to_string()),
+        ("SETTINGS", settings(config, seed)),
+    ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::python::script::Script;
+    use crate::python::templates::DQN;
+
+    #[test]
+    fn every_setting_is_written_from_the_config() {
+        let fill = |c: &DqnConfig, seed| {
+            Script::fill(DQN.text, &values(c, "test", seed))
+                .unwrap()
+                .text()
+        };
+        let improved = fill(&DqnConfig::improved(), 3);
+        for line in [
+            "SEED = 3",
+            "HIDDEN = [24, 48]",
+            "GAMMA = 0.99",
+            "LEARNING_RATE = 0.001",
+            "LEARNING_STARTS = 500",
+            "EPSILON_STEPS = 5000",
+            "TARGET_NETWORK = \"soft\"",
+            "TAU = 0.01",
+            "DOUBLE_DQN = True",
+            "LOSS_ON_TAKEN_ACTION_ONLY = True",
+        ] {
+            assert!(improved.contains(line), "{line} missing");
+        }
+        let lesson = fill(&DqnConfig::lesson(), 0);
+        assert!(lesson.contains("TRAIN_EVERY = 0"));
+        assert!(lesson.contains("TARGET_NETWORK = None"));
+        assert!(lesson.contains("BOOTSTRAP_ON_TRUNCATION = False"));
+    }
+}

@@ -1,10 +1,5 @@
-// Starts the training worker: loads wasm-bindgen's no-modules script and its wasm. A failure
-// to load is thrown from a task of its own, so that it reaches the page as the Worker's
-// `error` event (a rejected promise alone would leave the page waiting for the worker).
-importScripts('./icepole-worker.js');
-// eslint-disable-next-line no-undef
-wasm_bindgen({ module_or_path: './icepole-worker_bg.wasm' }).catch((error) => {
-  setTimeout(() => {
-    throw error;
-  });
-});
+// A training worker (a module worker) runs the second bundle's wasm. A failed init is thrown
+// from a task of its own, so the page gets the Worker's `error` event, as for a failed import.
+import init, { train_in_this_worker as train } from './icepole-more.js';
+
+init().then(train).catch((e) => setTimeout(() => { throw e; }));

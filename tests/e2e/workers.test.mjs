@@ -85,10 +85,13 @@ test('the worker\'s code loads on first use, not with the page', async (t) => {
     await page.waitForTimeout(500);
     assert.deepEqual(requested.filter((u) => /worker/.test(u)), [], 'nothing of the worker before Train');
     assert.match(await page.locator('#dqn-backend').innerText(), /Web Workers/);
+    const before = requested.length;
     await page.getByRole('button', { name: 'Train', exact: true }).click();
     await page.waitForFunction(() => /Episode [1-9]/.test(document.querySelector('.dqn-status').textContent));
-    assert.ok(requested.some((u) => u.endsWith('/worker-start.js')), 'the worker started');
-    assert.ok(requested.some((u) => u.endsWith('/icepole-worker_bg.wasm')), 'its wasm loaded');
+    const after = requested.slice(before);
+    assert.ok(after.some((u) => u.endsWith('/worker-start.js')), 'the worker started');
+    // The page imported the second bundle already; the worker imports it once more.
+    assert.ok(after.some((u) => u.endsWith('/icepole-more.js')), 'the worker loaded the second bundle');
     assert.equal(await liveWorkers(page), 1);
     // Reset terminates it: nothing is left running.
     await page.getByRole('button', { name: 'Reset' }).click();
@@ -185,7 +188,6 @@ test('without workers (workers=0) the page trains on its main thread, says so, a
     assert.match(await page.locator('.dqn-log').innerText(), /Solved after 74 trials/);
     assert.equal(await liveWorkers(page), 0, 'no worker started');
     assert.ok(!requested.some((u) => u.endsWith('/worker-start.js')), 'no worker script requested');
-    assert.ok(requested.some((u) => u.endsWith('/icepole-worker.js')), 'the training code ran on the page');
   });
 });
 

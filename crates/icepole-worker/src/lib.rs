@@ -1,16 +1,20 @@
 //! # icepole-worker
 //!
-//! The lessons' training in a Web Worker. The page starts `worker-start.js` (`web/`) as a
-//! worker, which loads this crate's wasm (Trunk builds it with `data-type="worker"`); once it
-//! is loaded the worker says [`Ready`](icepole_lessons::jobs::report::FromWorker::Ready) and
-//! then runs the page's requests a slice at a time ([`WorkerLoop`]), yielding to its event
-//! loop between slices through a message channel so that a pause arrives within a slice.
+//! The lessons' training in a Web Worker, without Yew. The page starts `worker-start.js`
+//! (`web/`) as a module worker, which loads the second bundle (`icepole-more`, whose wasm
+//! links this crate and exports its entry points) and calls [`listen`]; from then on the
+//! worker says [`Ready`](icepole_lessons::jobs::report::FromWorker::Ready) and runs the page's
+//! requests a slice at a time ([`WorkerLoop`]), yielding to its event loop between slices
+//! through a message channel so that a pause arrives within a slice.
 //!
-//! Where workers are unavailable the page loads the same files on its main thread and drives
+//! Where workers are unavailable the page loads the same module on its main thread and drives
 //! a [`JobLoop`] once per frame: the same loop, the same runs, the same reports.
 //!
-//! This crate is built for speed (`[profile.worker]`, opt-level 3, `wasm-opt -O3`): it is not
-//! part of the first lesson's download, and the page loads it on first use.
+//! The worker shares the second bundle's wasm rather than having one of its own: a wasm of
+//! its own, even built for size, was 81 KB gzipped (the core, the float formatting and the
+//! allocator a second time), more than the whole app's 600 KB budget left. The second bundle
+//! is not part of the first lesson's download and builds the core for speed
+//! (`[profile.web-more]`).
 
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;
@@ -22,14 +26,15 @@ use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
 use web_sys::{DedicatedWorkerGlobalScope, MessageChannel, MessageEvent, MessagePort};
 
-/// Runs when the module is instantiated: in a worker it starts listening; on the page's main
-/// thread (the fallback) it does nothing, and the page makes [`JobLoop`]s itself.
-#[wasm_bindgen(start)]
-pub fn start() {
+/// Starts the worker's loop when called in a dedicated worker (it is `false` anywhere else):
+/// it listens to the page's messages and says it is ready.
+pub fn listen() -> bool {
+    let Ok(scope) = js_sys::global().dyn_into::<DedicatedWorkerGlobalScope>() else {
+        return false;
+    };
     console_error_panic_hook::set_once();
-    if let Ok(scope) = js_sys::global().dyn_into::<DedicatedWorkerGlobalScope>() {
-        listen(scope);
-    }
+    listen_in(scope);
+    true
 }
 
 /// The worker's loop, its clock and the channel it yields through.
@@ -77,7 +82,7 @@ impl Worker {
     }
 }
 
-fn listen(scope: DedicatedWorkerGlobalScope) {
+fn listen_in(scope: DedicatedWorkerGlobalScope) {
     let Ok(channel) = MessageChannel::new() else {
         return;
     };
@@ -106,7 +111,6 @@ const DRAWING_MS: f64 = 3.0;
 
 /// The message that says the loop listens (the main-thread fallback sends it as a worker
 /// would once loaded).
-#[wasm_bindgen]
 pub fn ready_message() -> Vec<u8> {
     WorkerLoop::ready()
 }
@@ -114,25 +118,16 @@ pub fn ready_message() -> Vec<u8> {
 /// The worker's loop for the page's main thread, where workers are unavailable: the page
 /// hands it its messages and, once per animation frame, lets it run a slice within the
 /// frame's adaptive budget.
-#[wasm_bindgen]
 #[derive(Default)]
 pub struct JobLoop {
     state: WorkerLoop,
     budget: FrameBudget,
 }
 
-#[wasm_bindgen]
 impl JobLoop {
-    /// An idle loop.
-    #[wasm_bindgen(constructor)]
-    pub fn new() -> JobLoop {
-        JobLoop::default()
-    }
-
     /// Handles the page's message `bytes` at `now_ms`; returns the replies.
-    pub fn message(&mut self, bytes: &[u8], now_ms: f64) -> Vec<Uint8Array> {
-        let replies = self.state.on_message(bytes, now_ms);
-        replies.iter().map(|r| Uint8Array::from(&r[..])).collect()
+    pub fn message(&mut self, bytes: &[u8], now_ms: f64) -> Vec<Vec<u8>> {
+        self.state.on_message(bytes, now_ms)
     }
 
     /// The animation frame at `timestamp` (ms): runs a slice in what the frame's budget

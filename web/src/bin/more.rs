@@ -1,5 +1,7 @@
 //! The second bundle, `icepole-more`: the lessons that do not open the course (CartPole and the
-//! DQN), loaded by the shell when one of them is first opened and mounted where it says.
+//! DQN), loaded by the shell when one of them is first opened and mounted where it says; and
+//! the training workers' code, which runs this same wasm (`web/worker-start.js`), so that it
+//! is downloaded once and never with the first lesson.
 
 #[cfg(target_arch = "wasm32")]
 mod exports {
@@ -77,5 +79,51 @@ mod exports {
     }
 }
 
-/// Nothing runs at load: the shell calls `mount`.
+/// The training worker's entry points, the `icepole-worker` crate's loop behind wasm-bindgen.
+#[cfg(target_arch = "wasm32")]
+mod training {
+    use js_sys::Uint8Array;
+    use wasm_bindgen::prelude::wasm_bindgen;
+
+    /// Starts the training loop in this dedicated worker; `false` anywhere else.
+    #[wasm_bindgen]
+    pub fn train_in_this_worker() -> bool {
+        icepole_worker::listen()
+    }
+
+    /// The message that says the loop listens, for the main-thread fallback to send.
+    #[wasm_bindgen]
+    pub fn ready_message() -> Vec<u8> {
+        icepole_worker::ready_message()
+    }
+
+    /// The worker's loop on the page's main thread, where workers are unavailable
+    /// (`web/src/platform/workers/main_thread.js` drives it).
+    #[wasm_bindgen]
+    #[derive(Default)]
+    pub struct JobLoop(icepole_worker::JobLoop);
+
+    #[wasm_bindgen]
+    impl JobLoop {
+        /// An idle loop.
+        #[wasm_bindgen(constructor)]
+        pub fn new() -> JobLoop {
+            JobLoop::default()
+        }
+
+        /// Handles the page's message `bytes` at `now_ms`; returns the replies.
+        pub fn message(&mut self, bytes: &[u8], now_ms: f64) -> Vec<Uint8Array> {
+            let replies = self.0.message(bytes, now_ms);
+            replies.iter().map(|r| Uint8Array::from(&r[..])).collect()
+        }
+
+        /// The animation frame at `timestamp` (ms): a slice in what the frame leaves after
+        /// drawing; returns its report, if a slice ran.
+        pub fn frame(&mut self, timestamp: f64) -> Option<Vec<u8>> {
+            self.0.frame(timestamp)
+        }
+    }
+}
+
+/// Nothing runs at load: the shell calls `mount`, a worker `train_in_this_worker`.
 fn main() {}

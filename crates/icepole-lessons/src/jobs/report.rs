@@ -72,17 +72,44 @@ impl Wire for FromWorker {
     }
 
     fn take(r: &mut Reader<'_>) -> Result<Self, WireError> {
-        let report = match r.u8()? {
-            0 => return Ok(FromWorker::Ready),
-            1 => JobReport::Dqn(DqnReport::take(r)?),
-            2 => JobReport::DqnSeed(SeedReport::take(r)?),
-            3 => JobReport::QLearningFast(QRunReport::take(r)?),
-            4 => JobReport::QLearningCompare(CompareReport::take(r)?),
-            5 => JobReport::Rejected(r.string()?),
-            _ => return Err(WireError),
-        };
-        Ok(FromWorker::Report(Box::new(report)))
+        take_some::<true, true>(r)
     }
+}
+
+/// Reads a message from a worker, as [`Wire::from_bytes`] does; a page passes the one that
+/// knows the reports of its lessons, so that a bundle holds no code for the others' reports.
+pub type Decoder = fn(&[u8]) -> Result<FromWorker, WireError>;
+
+/// The Q-learning lesson's [`Decoder`]: a DQN report is an error (the first bundle, which has
+/// no DQN lesson, then holds none of their code).
+pub fn q_learning_message(bytes: &[u8]) -> Result<FromWorker, WireError> {
+    decode::<true, false>(bytes)
+}
+
+/// The DQN lesson's [`Decoder`]: a Q-learning report is an error.
+pub fn dqn_message(bytes: &[u8]) -> Result<FromWorker, WireError> {
+    decode::<false, true>(bytes)
+}
+
+fn decode<const Q: bool, const DQN: bool>(bytes: &[u8]) -> Result<FromWorker, WireError> {
+    let mut r = Reader::new(bytes);
+    let message = take_some::<Q, DQN>(&mut r)?;
+    r.end()?;
+    Ok(message)
+}
+
+/// A message whose report, if any, is a Q-learning one (when `Q`) or a DQN one (when `DQN`).
+fn take_some<const Q: bool, const DQN: bool>(r: &mut Reader<'_>) -> Result<FromWorker, WireError> {
+    let report = match r.u8()? {
+        0 => return Ok(FromWorker::Ready),
+        1 if DQN => JobReport::Dqn(DqnReport::take(r)?),
+        2 if DQN => JobReport::DqnSeed(SeedReport::take(r)?),
+        3 if Q => JobReport::QLearningFast(QRunReport::take(r)?),
+        4 if Q => JobReport::QLearningCompare(CompareReport::take(r)?),
+        5 => JobReport::Rejected(r.string()?),
+        _ => return Err(WireError),
+    };
+    Ok(FromWorker::Report(Box::new(report)))
 }
 
 #[cfg(test)]
@@ -104,5 +131,23 @@ mod tests {
             assert_eq!(FromWorker::from_bytes(&message.to_bytes()), Ok(message));
         }
         assert!(FromWorker::from_bytes(&[6]).is_err());
+    }
+
+    #[test]
+    fn each_lessons_decoder_reads_its_own_reports_only() {
+        let q = FromWorker::Report(Box::new(JobReport::QLearningCompare(CompareReport {
+            slippery: false,
+            seed: 3,
+            progress: 1.0,
+            done: None,
+        })));
+        let bytes = q.to_bytes();
+        assert_eq!(q_learning_message(&bytes), Ok(q));
+        assert!(dqn_message(&bytes).is_err());
+        let ready = FromWorker::Ready.to_bytes();
+        assert_eq!(dqn_message(&ready), Ok(FromWorker::Ready));
+        let mut long = ready.clone();
+        long.push(0);
+        assert!(q_learning_message(&long).is_err(), "a byte too many");
     }
 }

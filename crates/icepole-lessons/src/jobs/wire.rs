@@ -199,7 +199,11 @@ impl<'a> Reader<'a> {
     /// Whole numbers.
     pub fn u32s(&mut self) -> Result<Vec<u32>, WireError> {
         let n = self.len(4)?;
-        Ok(self.bytes(n * 4)?.chunks_exact(4).map(|w| le(w) as u32).collect())
+        Ok(self
+            .bytes(n * 4)?
+            .chunks_exact(4)
+            .map(|w| le(w) as u32)
+            .collect())
     }
 
     /// CartPole states.

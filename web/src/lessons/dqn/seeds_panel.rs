@@ -14,7 +14,7 @@ use icepole::limits::PAGE_SEEDS;
 use icepole_lessons::dqn::params::Recipe;
 use icepole_lessons::dqn::report::SeedEnd;
 use icepole_lessons::dqn::seeds::{DEFAULT_SEEDS, RunState, SeedRuns};
-use icepole_lessons::jobs::report::JobReport;
+use icepole_lessons::jobs::report::{JobReport, dqn_message};
 use icepole_lessons::jobs::request::JobRequest;
 use icepole_lessons::settings::Settings;
 use web_sys::{HtmlCanvasElement, HtmlInputElement};
@@ -126,7 +126,7 @@ impl SeedsHandle {
                 Ok(runs) => {
                     let runs = Rc::new(RefCell::new(runs));
                     let backend = backend::choose(s.workers);
-                    let pool = Pool::start(&backend, runs.clone(), self.on_change());
+                    let pool = Pool::start(&backend, dqn_message, runs.clone(), self.on_change());
                     (w.error, w.runs, w.pool) = (None, Some(runs), Some(pool));
                     (w.phase, w.started_at) = (Phase::Running, now_ms());
                 }

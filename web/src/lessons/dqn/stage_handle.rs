@@ -7,7 +7,7 @@ use std::rc::Rc;
 
 use icepole_lessons::dqn::mirror::DqnMirror;
 use icepole_lessons::dqn::stage::DqnStage;
-use icepole_lessons::jobs::report::JobReport;
+use icepole_lessons::jobs::report::{JobReport, dqn_message};
 use icepole_lessons::jobs::request::{JobRequest, ToWorker};
 use icepole_lessons::settings::Settings;
 
@@ -83,7 +83,7 @@ impl StageHandle {
 
     fn spawn(&self, s: &Settings, backend: &Backend, refresh: Rc<dyn Fn()>) {
         let (stage, runner_cell) = (Rc::downgrade(&self.stage), Rc::downgrade(&self.runner));
-        let runner = JobRunner::spawn(backend, move |event| {
+        let runner = JobRunner::spawn(backend, dqn_message, move |event| {
             let Some(stage) = stage.upgrade() else {
                 return;
             };

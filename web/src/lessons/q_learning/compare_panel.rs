@@ -6,7 +6,7 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
-use icepole_lessons::jobs::report::JobReport;
+use icepole_lessons::jobs::report::{JobReport, q_learning_message};
 use icepole_lessons::jobs::request::JobRequest;
 use icepole_lessons::q_learning::compare::{Comparison, MAX_SEEDS};
 use icepole_lessons::settings::Settings;
@@ -100,7 +100,12 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
                     refresh.force_update();
                 })
             };
-            let pool = Pool::start(&backend::choose(s.workers), job.clone(), on_change);
+            let pool = Pool::start(
+                &backend::choose(s.workers),
+                q_learning_message,
+                job.clone(),
+                on_change,
+            );
             let mut w = work.borrow_mut();
             (w.job, w.pool) = (Some(job), Some(pool));
             drop(w);

@@ -8,7 +8,7 @@ use std::rc::Rc;
 
 use icepole_lessons::animation::Pacer;
 use icepole_lessons::files::saved_run;
-use icepole_lessons::jobs::report::JobReport;
+use icepole_lessons::jobs::report::{JobReport, q_learning_message};
 use icepole_lessons::jobs::request::ToWorker;
 use icepole_lessons::q_learning::lab::{Lab, Mode};
 use yew::prelude::*;
@@ -93,23 +93,27 @@ pub fn use_training_loop(
             }
             Mode::Fast => {
                 let request = lab.borrow().fast_request();
-                let runner = JobRunner::spawn(&backend::choose(workers), move |event| {
-                    let over = match event {
-                        RunnerEvent::Report(report) => match *report {
-                            JobReport::QLearningFast(report) => {
-                                let last = report.finished;
-                                lab.borrow_mut().apply_fast(report).is_err() || last
-                            }
-                            _ => true,
-                        },
-                        RunnerEvent::Failed(_) => true,
-                    };
-                    if over {
-                        save(&lab.borrow(), &key);
-                        mode_handle.set(Mode::Idle);
-                    }
-                    refresh.force_update();
-                });
+                let runner = JobRunner::spawn(
+                    &backend::choose(workers),
+                    q_learning_message,
+                    move |event| {
+                        let over = match event {
+                            RunnerEvent::Report(report) => match *report {
+                                JobReport::QLearningFast(report) => {
+                                    let last = report.finished;
+                                    lab.borrow_mut().apply_fast(report).is_err() || last
+                                }
+                                _ => true,
+                            },
+                            RunnerEvent::Failed(_) => true,
+                        };
+                        if over {
+                            save(&lab.borrow(), &key);
+                            mode_handle.set(Mode::Idle);
+                        }
+                        refresh.force_update();
+                    },
+                );
                 runner.send(&ToWorker::Start(request));
                 Some(Driver::Runner { _runner: runner })
             }

@@ -1,14 +1,9 @@
 // See main_thread.rs. Kept short: this file is part of the page's first download.
 let loading;
-const load = (src, wasm) => (loading ??= new Promise((ok, fail) => {
-  const tag = document.createElement('script');
-  tag.src = src;
-  // eslint-disable-next-line no-undef
-  tag.onload = () => wasm_bindgen({ module_or_path: wasm }).then(() => ok(wasm_bindgen), fail);
-  tag.onerror = () => fail(new Error(`${src} could not be loaded`));
-  document.head.append(tag);
-}));
-export function mainThreadWorker(src, wasm) {
+// The same module instance as the shell's lesson bundle, when it imported it already.
+const load = (name) => (loading ??= import(new URL(name, document.baseURI).href)
+  .then((m) => m.default().then(() => m)));
+export function mainThreadWorker(name) {
   let loop = null, dead = false;
   const queued = [], w = {};
   const send = (data) => setTimeout(() => dead || w.onmessage?.({ data }));
@@ -16,7 +11,7 @@ export function mainThreadWorker(src, wasm) {
     if (!dead) for (const r of loop ? loop.message(m, performance.now()) : (queued.push(m), [])) send(r);
   };
   w.terminate = () => { dead = true; loop?.free(); loop = null; };
-  load(src, wasm).then((b) => {
+  load(name).then((b) => {
     if (dead) return;
     loop = new b.JobLoop();
     send(b.ready_message());

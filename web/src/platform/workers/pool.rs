@@ -6,7 +6,7 @@
 use std::cell::RefCell;
 use std::rc::{Rc, Weak};
 
-use icepole_lessons::jobs::report::JobReport;
+use icepole_lessons::jobs::report::{Decoder, JobReport};
 use icepole_lessons::jobs::request::{JobRequest, ToWorker};
 
 use super::backend::Backend;
@@ -29,6 +29,7 @@ pub struct Pool {
 
 struct Inner {
     backend: Backend,
+    decode: Decoder,
     list: Rc<RefCell<dyn RunList>>,
     on_change: Rc<dyn Fn()>,
     slots: RefCell<Vec<Slot>>,
@@ -43,9 +44,10 @@ struct Slot {
 
 impl Pool {
     /// Starts as many runners as `backend` allows (one on the main thread) on `list`,
-    /// calling `on_change` after every report.
+    /// reading their messages with `decode`, calling `on_change` after every report.
     pub fn start(
         backend: &Backend,
+        decode: Decoder,
         list: Rc<RefCell<dyn RunList>>,
         on_change: Rc<dyn Fn()>,
     ) -> Pool {
@@ -55,6 +57,7 @@ impl Pool {
         };
         let inner = Rc::new(Inner {
             backend: backend.clone(),
+            decode,
             list,
             on_change,
             slots: RefCell::new((0..size).map(|_| Slot::default()).collect()),
@@ -109,7 +112,7 @@ impl Inner {
         };
         let runner = s.runner.get_or_insert_with(|| {
             let weak: Weak<Inner> = Rc::downgrade(this);
-            JobRunner::spawn(&this.backend, move |event| {
+            JobRunner::spawn(&this.backend, this.decode, move |event| {
                 if let Some(inner) = weak.upgrade() {
                     Inner::on_event(&inner, slot, event);
                 }

@@ -8,13 +8,13 @@
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;
 
-use icepole_lessons::jobs::report::{FromWorker, JobReport};
+use icepole_lessons::jobs::report::{Decoder, FromWorker, JobReport};
 use icepole_lessons::jobs::request::ToWorker;
 use icepole_lessons::jobs::wire::Wire;
 use js_sys::Uint8Array;
 use wasm_bindgen::JsCast;
 use wasm_bindgen::prelude::*;
-use web_sys::{ErrorEvent, MessageEvent, Worker};
+use web_sys::{ErrorEvent, MessageEvent, Worker, WorkerOptions, WorkerType};
 
 use super::backend::{self, Backend};
 use super::main_thread;
@@ -40,6 +40,7 @@ pub struct JobRunner {
 
 struct Inner {
     on_event: Box<dyn Fn(RunnerEvent)>,
+    decode: Decoder,
     /// Messages sent before the worker was ready (it would lose them).
     queued: RefCell<Vec<Vec<u8>>>,
     ready: Cell<bool>,
@@ -48,10 +49,16 @@ struct Inner {
 }
 
 impl JobRunner {
-    /// A runner where `backend` says, calling `on_event` with what it reports.
-    pub fn spawn(backend: &Backend, on_event: impl Fn(RunnerEvent) + 'static) -> JobRunner {
+    /// A runner where `backend` says, reading the worker's messages with `decode` and calling
+    /// `on_event` with what it reports.
+    pub fn spawn(
+        backend: &Backend,
+        decode: Decoder,
+        on_event: impl Fn(RunnerEvent) + 'static,
+    ) -> JobRunner {
         let inner = Rc::new(Inner {
             on_event: Box::new(on_event),
+            decode,
             queued: RefCell::new(Vec::new()),
             ready: Cell::new(false),
             worker: RefCell::new(None),
@@ -78,7 +85,11 @@ impl Inner {
     /// cannot be made here.
     fn attach(self: &Rc<Self>, real: bool) {
         let started = if real {
-            Worker::new(WORKER_SCRIPT).map_err(|e| e.as_string().unwrap_or_default())
+            // A module worker: the script imports the second bundle's module.
+            let options = WorkerOptions::new();
+            options.set_type(WorkerType::Module);
+            Worker::new_with_options(WORKER_SCRIPT, &options)
+                .map_err(|e| e.as_string().unwrap_or_default())
         } else {
             Err(String::new())
         };
@@ -114,7 +125,7 @@ impl Inner {
     }
 
     fn on_message(&self, bytes: &[u8]) {
-        match FromWorker::from_bytes(bytes) {
+        match (self.decode)(bytes) {
             Ok(FromWorker::Ready) => {
                 self.ready.set(true);
                 let queued = core::mem::take(&mut *self.queued.borrow_mut());

@@ -23,7 +23,7 @@ step "cargo fmt --check" cargo fmt --all --check
 # No module may import one that imports it back (the checker first checks itself).
 step "module cycles" bash -c 'python3 scripts/check-module-cycles.py --self-test && python3 scripts/check-module-cycles.py'
 step "clippy (native)" cargo clippy --workspace --all-targets --locked -- -D warnings
-step "clippy (wasm32)" cargo clippy -p icepole -p icepole-web --all-targets --locked \
+step "clippy (wasm32)" cargo clippy -p icepole -p icepole-web -p icepole-worker --all-targets --locked \
   --target wasm32-unknown-unknown -- -D warnings
 # wasm32v1-none has no std at all: the core building there proves no std crept in.
 step "core builds without std" cargo build -p icepole --locked --no-default-features --target wasm32v1-none

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Times one DQN update (batch 64, 4-24-48-2, Huber, Adam) natively, in headless Chromium as the
 # page's bundle builds it (web/tests/dqn_update_timing.rs, on the page's thread) and in a Web
-# Worker as the training worker builds it (crates/icepole-worker/tests/update_timing.rs,
-# opt-level 3 for every crate), one right after the other, several times, and prints each
+# Worker as the training worker builds it (crates/icepole-worker/tests/update_timing.rs, built
+# as the second bundle, whose wasm the workers run: opt-level z, the core at 2), one right after
+# the other, several times, and prints each
 # pair's ratio. The figures have to come from the same minute: this machine's speed drifts by
 # up to two times from one minute to the next, which makes a ratio of figures taken at
 # different times meaningless.
@@ -23,11 +24,12 @@ page() {
   wasm-pack test --headless --chrome --release web --test dqn_update_timing -- --nocapture 2>&1 |
     sed -n 's/^wasm: one batch-64 update.*median \([0-9.]*\) us.*/\1/p'
 }
-# The worker's profile (`[profile.worker]`) is the release profile at opt-level 3; wasm-pack
-# test knows only --release, so the environment gives the release profile that level.
+# The workers run the second bundle (`[profile.web-more]`: opt-level z, the core at 2); wasm-pack
+# test knows only --release, so the environment and --config give the release profile those.
 worker() {
-  CARGO_PROFILE_RELEASE_OPT_LEVEL=3 wasm-pack test --headless --chrome --release \
-    crates/icepole-worker --test update_timing -- --nocapture 2>&1 |
+  CARGO_PROFILE_RELEASE_OPT_LEVEL=z wasm-pack test --headless --chrome --release \
+    crates/icepole-worker --test update_timing \
+    --config 'profile.release.package.icepole.opt-level=2' -- --nocapture 2>&1 |
     sed -n 's/^worker: one batch-64 update.*median \([0-9.]*\) us.*/\1/p'
 }
 # Build both tests once, so that every timed run below only runs them.

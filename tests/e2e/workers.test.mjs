@@ -3,7 +3,8 @@
 // (the command line runs in this test, before the page does); pause, resume and cancel leave
 // nothing running; a seed whose settings the core rejects is reported and the others go on;
 // without workers (workers=0) the page trains on its main thread, says so, and gives the same
-// run; and the improved recipe solves seeds 500, 503 and 509 within 10 s each in a worker.
+// run; and the improved recipe solves seeds 500, 503 and 509 within 10 s each in a worker
+// (ICEPOLE_DQN_SEEDS=500-509 runs all ten).
 // The live workers are counted by the page's root element's data-training-workers attribute.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -191,8 +192,18 @@ test('without workers (workers=0) the page trains on its main thread, says so, a
   });
 });
 
-test('the improved recipe solves seeds 500, 503 and 509 within 10 s each in a worker', async (t) => {
-  for (const seed of [500, 503, 509]) {
+/** The seeds the solving test runs: ICEPOLE_DQN_SEEDS (`500-509`, or `500,503`), else 500, 503, 509. */
+function solvingSeeds() {
+  const given = process.env.ICEPOLE_DQN_SEEDS;
+  if (!given) return [500, 503, 509];
+  const range = given.match(/^(\d+)-(\d+)$/);
+  if (!range) return given.split(',').map(Number);
+  const [low, high] = [Number(range[1]), Number(range[2])];
+  return Array.from({ length: high - low + 1 }, (_, i) => low + i);
+}
+
+test('the improved recipe solves seeds 500, 503 and 509 (or ICEPOLE_DQN_SEEDS) within 10 s each in a worker', async (t) => {
+  for (const seed of solvingSeeds()) {
     const expected = cliRuns('improved', seed, 1);
     await withApp(t, `?lesson=dqn&seed=${seed}&recipe=improved&draw_every=10`, async ({ page }) => {
       await openDqn(page);

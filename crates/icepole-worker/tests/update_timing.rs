@@ -1,10 +1,11 @@
 //! How long one DQN update and one improved-recipe training step take in a Web Worker, built
-//! as the worker is built (opt-level 3 for every crate), to set beside the native criterion
+//! as the workers' wasm (the second bundle's) is built (opt-level z, the core at 2), to set beside the native criterion
 //! figure `nn/update_batch64_reused_tape` (crates/icepole/benches/nn.rs): the same update on
 //! the same batches, from the file both include. Runs in a dedicated worker, timed with the
 //! worker's `performance.now()`:
-//! `CARGO_PROFILE_RELEASE_OPT_LEVEL=3 wasm-pack test --headless --chrome --release
-//! crates/icepole-worker --test update_timing` (`scripts/wasm-vs-native.sh` runs it beside the
+//! `CARGO_PROFILE_RELEASE_OPT_LEVEL=z wasm-pack test --headless --chrome --release
+//! crates/icepole-worker --test update_timing --config 'profile.release.package.icepole.opt-level=2'`
+//! (`scripts/wasm-vs-native.sh` runs it beside the
 //! native benchmark, in the same minute). It checks that the updates learn; it does not fail
 //! on time.
 #![cfg(target_arch = "wasm32")]

@@ -18,11 +18,15 @@ async function openCartPole(page) {
   await page.waitForSelector('.cart-pole-canvas', { timeout: 5_000 });
 }
 
-/** The RGB of the scene canvas at (x, y). */
+/**
+ * The RGB of the scene canvas at the scene point (x, y), in Gymnasium's pixels (the 660 x 400
+ * scene): the canvas is drawn at its displayed size, so scene units are scaled to it.
+ */
 function pixelAt(page, x, y) {
   return page.evaluate(([x, y]) => {
     const c = document.querySelector('.cart-pole-canvas');
-    return Array.from(c.getContext('2d').getImageData(x, y, 1, 1).data.slice(0, 3));
+    const k = c.width / 660;
+    return Array.from(c.getContext('2d').getImageData(Math.floor(x * k), Math.floor(y * k), 1, 1).data.slice(0, 3));
   }, [x, y]);
 }
 
@@ -45,7 +49,7 @@ export function measureFps(page, ms) {
 test('arrow keys push the cart and the read-out follows with units', async (t) => {
   await withApp(t, '?lesson=cartpole&seed=5', async ({ page }) => {
     await openCartPole(page);
-    assert.match(await page.locator('.lesson-text').innerText(), /15°[\s\S]*12°/);
+    assert.match(await page.locator('#lesson .lesson-text').innerText(), /15°[\s\S]*12°/);
     // Drawn nearly upright near x = 0: the pole's colour on the row 62 px above the axle.
     const row = [];
     for (let x = 300; x < 360; x += 1) row.push((await pixelAt(page, x, 230)).join(','));

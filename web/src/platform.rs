@@ -9,6 +9,7 @@ pub mod files;
 pub mod frame_loop;
 pub mod media;
 pub mod random;
+pub mod resize;
 pub mod storage;
 pub mod url;
 pub mod workers;

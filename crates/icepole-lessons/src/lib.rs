@@ -29,6 +29,7 @@ pub mod grid_picture;
 pub mod jobs;
 pub mod mdp;
 pub mod planning;
+pub mod prediction;
 pub mod python;
 pub mod q_learning;
 pub mod settings;

@@ -22,6 +22,9 @@ pub struct HyperFieldsProps {
     /// The URL keys to show, in order (`alpha`, `gamma`, `episodes`, `seeds`).
     #[prop_or(&["alpha", "gamma", "episodes"])]
     pub keys: &'static [&'static str],
+    /// The group's legend.
+    #[prop_or(AttrValue::Static("Learning"))]
+    pub legend: AttrValue,
 }
 
 /// Reads one field through the URL parser, so the field and the link accept the same values.
@@ -111,7 +114,7 @@ pub fn hyper_fields(props: &HyperFieldsProps) -> Html {
     });
     html! {
         <fieldset class="hyper-fields" disabled={props.disabled}>
-            <legend>{ "Learning" }</legend>
+            <legend>{ props.legend.clone() }</legend>
             { for fields }
         </fieldset>
     }

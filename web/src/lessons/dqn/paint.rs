@@ -5,6 +5,7 @@
 use icepole_lessons::dqn::stage::{DqnStage, FramePlan, Panel};
 use yew::NodeRef;
 
+use crate::draw::chart_style::needs_fit;
 use crate::draw::charts::dqn as charts;
 use crate::draw::{cart_pole, network};
 use crate::platform::canvas::context_2d;
@@ -56,7 +57,7 @@ fn draw_network_and_q(stage: &mut DqnStage, canvases: &Canvases, dark: bool) {
     let activations = stage.run.activations(state);
     let q = stage.run.q_values(state);
     let net = stage.run.network();
-    if let Some((c, ctx)) = context_2d(&canvases.network) {
+    if let Some((c, _)) = context_2d(&canvases.network) {
         let layers: Vec<network::LayerWeights<'_>> = net
             .layers()
             .iter()
@@ -66,13 +67,7 @@ fn draw_network_and_q(stage: &mut DqnStage, canvases: &Canvases, dark: bool) {
                 weights: l.weight().as_slice(),
             })
             .collect();
-        let _ = network::draw(
-            &ctx,
-            f64::from(c.width()),
-            f64::from(c.height()),
-            &layers,
-            Some(&activations),
-        );
+        let _ = network::draw(&c, &layers, Some(&activations), dark);
     }
     if let Some((c, _)) = context_2d(&canvases.q_bars) {
         let _ = charts::draw_q_bars(&c, &q, dark);
@@ -85,9 +80,26 @@ fn paint(stage: &mut DqnStage, canvases: &Canvases, plan: &FramePlan) {
     if let (Some(state), Some((_, ctx))) = (plan.scene, context_2d(&canvases.scene)) {
         let _ = cart_pole::draw(&ctx, state, dark);
     }
-    for &panel in &plan.panels {
+    for panel in plan.panels.iter().copied().chain(resized(canvases)) {
         draw_panel(stage, canvases, panel, dark);
     }
+}
+
+/// The panels whose canvas no longer matches its displayed size (a resize, a zoom).
+fn resized(canvases: &Canvases) -> Vec<Panel> {
+    let c = canvases;
+    [
+        (Panel::Survival, &c.survival),
+        (Panel::Loss, &c.loss),
+        (Panel::Epsilon, &c.epsilon),
+        (Panel::ReplayFill, &c.replay),
+        (Panel::NetworkAndQ, &c.network),
+        (Panel::NetworkAndQ, &c.q_bars),
+    ]
+    .into_iter()
+    .filter(|(_, node)| context_2d(node).is_some_and(|(canvas, _)| needs_fit(&canvas)))
+    .map(|(panel, _)| panel)
+    .collect()
 }
 
 /// One animation frame at `timestamp`: plan and paint. Returns whether the DOM read-outs

@@ -7,13 +7,14 @@
 
 use icepole_lessons::dqn::seeds::SeedRun;
 use icepole_lessons::stats::trailing_mean;
-use plotters::style::RGBColor;
-use web_sys::CanvasRenderingContext2d;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
 
 use crate::draw::chart_style::ChartStyle;
 use crate::draw::charts::dqn::{EPISODE_RGB, MEAN_RGB, SOLVED_RGB};
-use crate::draw::grid::css;
+use crate::platform::canvas::context_of;
 
+/// The width the grid is laid out in; the canvas is scaled from it to its displayed size.
+pub const LAYOUT_WIDTH: u32 = 640;
 /// Small charts per row.
 pub const COLUMNS: usize = 5;
 /// Height of one small chart (px).
@@ -26,10 +27,6 @@ const PAD: f64 = 6.0;
 /// The canvas height for `seeds` small charts.
 pub fn canvas_height(seeds: usize) -> u32 {
     seeds.div_ceil(COLUMNS).max(1) as u32 * PANEL_HEIGHT
-}
-
-fn rgb(c: RGBColor) -> String {
-    css((c.0, c.1, c.2))
 }
 
 /// One line through `values` (one per episode) in the box `(x, y, w, h)` whose x axis spans
@@ -53,30 +50,35 @@ fn line(
     ctx.stroke();
 }
 
-/// Every run of one recipe on a canvas `width` pixels wide, one small chart each; `episodes`
-/// sets the x axis (the recipe's most episodes), `solved_at` the solved line.
+/// Every run of one recipe on `canvas`, one small chart each, laid out [`LAYOUT_WIDTH`] wide
+/// and drawn at the canvas's displayed size; `episodes` sets the x axis (the recipe's most
+/// episodes), `solved_at` the solved line.
 pub fn draw_seed_grid(
-    ctx: &CanvasRenderingContext2d,
-    width: f64,
+    canvas: &HtmlCanvasElement,
     runs: &[SeedRun],
     episodes: usize,
     solved_at: f64,
     dark: bool,
 ) {
-    let st = ChartStyle::new(dark, width as u32);
+    let st = ChartStyle::fit(canvas, dark);
+    let Some(ctx) = context_of(canvas) else {
+        return;
+    };
+    let ctx: &CanvasRenderingContext2d = &ctx;
+    let width = f64::from(LAYOUT_WIDTH);
+    let zoom = st.surface.width / width;
+    let _ = ctx.set_transform(zoom, 0.0, 0.0, zoom, 0.0, 0.0);
     let cell_w = width / COLUMNS as f64;
     let cell_h = f64::from(PANEL_HEIGHT);
-    ctx.set_fill_style_str(&rgb(st.bg));
+    ctx.set_fill_style_str(&st.background());
     ctx.fill_rect(
         0.0,
         0.0,
         width,
         cell_h * runs.len().div_ceil(COLUMNS).max(1) as f64,
     );
-    ctx.set_font(&format!(
-        "{}px system-ui, sans-serif",
-        st.font_px.saturating_sub(2).max(10)
-    ));
+    // The page's font, a little under the charts' label size, in layout pixels.
+    ctx.set_font(&st.css_font_at((st.label_px() / zoom * 0.85).max(10.0), false));
     for (i, run) in runs.iter().enumerate() {
         let (x0, y0) = ((i % COLUMNS) as f64 * cell_w, (i / COLUMNS) as f64 * cell_h);
         let area = (
@@ -87,22 +89,22 @@ pub fn draw_seed_grid(
         );
         let span = episodes.max(run.lengths.len()).max(10) as f64;
         let top = run.lengths.iter().copied().max().unwrap_or(0).max(200) as f64 * 1.05;
-        ctx.set_fill_style_str(&rgb(st.fg));
+        ctx.set_fill_style_str(&st.ink(1.0));
         let _ = ctx.fill_text(
             &format!("seed {}: {}", run.seed, run.short_verdict()),
             x0 + PAD,
             y0 + TITLE - 5.0,
         );
         ctx.set_line_width(1.0);
-        ctx.set_stroke_style_str(&rgb(st.fg));
+        ctx.set_stroke_style_str(&st.ink(0.5));
         ctx.stroke_rect(area.0, area.1, area.2, area.3);
         let lengths: Vec<f64> = run.lengths.iter().map(|&l| f64::from(l)).collect();
-        ctx.set_stroke_style_str(&rgb(EPISODE_RGB));
+        ctx.set_stroke_style_str(&st.colour(EPISODE_RGB));
         line(ctx, &lengths, area, span, top);
-        ctx.set_stroke_style_str(&rgb(SOLVED_RGB));
+        ctx.set_stroke_style_str(&st.colour(SOLVED_RGB));
         line(ctx, &[solved_at, solved_at], area, 1.0, top);
         ctx.set_line_width(2.0);
-        ctx.set_stroke_style_str(&rgb(MEAN_RGB));
+        ctx.set_stroke_style_str(&st.colour(MEAN_RGB));
         line(ctx, &trailing_mean(&run.lengths, 100), area, span, top);
     }
 }

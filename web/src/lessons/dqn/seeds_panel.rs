@@ -20,8 +20,7 @@ use icepole_lessons::settings::Settings;
 use web_sys::{HtmlCanvasElement, HtmlInputElement};
 use yew::prelude::*;
 
-use super::seed_charts::{canvas_height, draw_seed_grid};
-use crate::platform::canvas::context_of;
+use super::seed_charts::{LAYOUT_WIDTH, canvas_height, draw_seed_grid};
 use crate::platform::clock::now_ms;
 use crate::platform::media;
 use crate::platform::workers::backend;
@@ -244,16 +243,15 @@ fn grid(runs: Option<&SeedRuns>, recipe: Recipe, s: &Settings, version: u64) -> 
     }
     let (config, dark) = (s.dqn.apply_to(recipe), media::prefers_dark());
     let draw: DrawChart = Rc::new(move |c: &HtmlCanvasElement| {
-        if let Some(ctx) = context_of(c).filter(|_| !mine.is_empty()) {
-            let width = f64::from(c.width());
-            draw_seed_grid(&ctx, width, &mine, config.episodes, config.solve_mean, dark);
+        if !mine.is_empty() {
+            draw_seed_grid(c, &mine, config.episodes, config.solve_mean, dark);
         }
         Ok(())
     });
     html! {
         <figure class="seed-grid">
             <ChartCanvas id={format!("seeds-{}", recipe.id())} version={version} draw={draw}
-                width={640} height={height} label={label} />
+                width={LAYOUT_WIDTH} height={height} label={label} />
             <figcaption>{ name }</figcaption>
         </figure>
     }

@@ -112,9 +112,16 @@ export async function withApp(t, query, body, options = {}) {
   assert.deepEqual(errors, [], 'the page logged errors');
 }
 
-/** Waits until the Yew app has mounted (its shell is in the DOM). */
+/**
+ * Waits until the Yew app has mounted (its shell is in the DOM) and, for a lesson of the second
+ * bundle, until that bundle has loaded and drawn its lesson.
+ */
 export async function waitForApp(page) {
   await page.waitForSelector('[data-app-ready]', { timeout: 10_000 });
+  await page.waitForFunction(() => {
+    const bundled = document.querySelector('.lesson-bundle');
+    return !bundled || bundled.childElementCount > 0;
+  }, null, { timeout: 10_000 });
 }
 
 /** Runs axe-core in the page and returns the serious and critical violations. */
@@ -143,4 +150,12 @@ export function speedTarget(t, label, measured, { target, sanity, unit, higherIs
   if (process.env.ICEPOLE_STRICT_TARGETS === '1') {
     assert.ok(meets(target), `${label}: ${measured.toFixed(1)} ${unit}, target ${target} ${unit}`);
   }
+}
+
+/**
+ * The text of every notice on the page: the shell's (the URL's values) and, for a lesson of the
+ * second bundle, the lesson's own.
+ */
+export async function noticesText(page) {
+  return (await page.locator('.notices').allInnerTexts()).join('\n');
 }

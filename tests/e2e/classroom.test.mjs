@@ -2,7 +2,7 @@
 // mode, the print stylesheet, and keyboard shortcuts that leave text fields alone.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { withApp, waitForApp, appBaseUrl, browser, seriousAxeViolations } from '../harness.mjs';
+import { withApp, waitForApp, noticesText, appBaseUrl, browser, seriousAxeViolations } from '../harness.mjs';
 
 await appBaseUrl();
 await browser();
@@ -17,7 +17,7 @@ test('widget= embeds one widget alone; a name the lesson lacks gets a notice', a
   });
   await withApp(t, '?lesson=qlearning&seed=3&widget=diagram', async ({ page }) => {
     await waitForApp(page);
-    assert.match(await page.locator('.notices').innerText(), /widget="diagram" is not valid/);
+    assert.match(await noticesText(page), /widget="diagram" is not valid/);
     assert.equal(await page.locator('[data-widget="training"]').count(), 1);
   });
 });

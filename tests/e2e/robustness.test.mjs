@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { withApp, waitForApp, appBaseUrl, browser } from '../harness.mjs';
+import { withApp, waitForApp, noticesText, appBaseUrl, browser } from '../harness.mjs';
 
 await appBaseUrl();
 await browser();
@@ -101,7 +101,7 @@ test('gamma 1 on the never-ending MDP says there is no finite value, at once', a
 test('a repeated key: the notice names the value in use', async (t) => {
   await withApp(t, '?lesson=qlearning&alpha=0.5&alpha=2&seed=5&seed=x', async ({ page }) => {
     await waitForApp(page);
-    const text = await page.locator('.notices').innerText();
+    const text = await noticesText(page);
     assert.match(text, /alpha="2" is not valid; using alpha=0\.5/);
     assert.match(text, /seed="x" is not valid; using seed=5/);
     assert.equal(new URL(page.url()).searchParams.get('alpha'), '0.5');

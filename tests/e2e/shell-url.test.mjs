@@ -2,7 +2,7 @@
 // mode, the Share panel, replaceState on change, the phone layout and the render time.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget } from '../harness.mjs';
+import { withApp, waitForApp, noticesText, seriousAxeViolations, appBaseUrl, browser, speedTarget } from '../harness.mjs';
 
 // Start the server and the browser at the top level, so their `after` hooks close them when
 // the whole file is done rather than after the first test.
@@ -23,7 +23,7 @@ test('with no seed in the URL, one is drawn and written into it', async (t) => {
 test('bad URL values show notices that name the value and the default used', async (t) => {
   await withApp(t, '?lesson=qlearning&seed=5&alpha=2&gamma=abc&episodes=-1&map=SFXG&slippery=maybe&speed=0', async ({ page }) => {
     await waitForApp(page);
-    const text = await page.locator('.notices').innerText();
+    const text = await noticesText(page);
     for (const expected of ['alpha="2"', 'using alpha=0.1', 'gamma="abc"', 'using gamma=0.95',
       'episodes="-1"', 'using episodes=2000', 'map="SFXG"', 'using map=4x4',
       'slippery="maybe"', 'using slippery=1', 'speed="0"', 'using speed=20']) {
@@ -34,7 +34,7 @@ test('bad URL values show notices that name the value and the default used', asy
     assert.equal(q.get('alpha'), '0.1');
     assert.equal(q.get('seed'), '5');
     await page.getByRole('button', { name: /dismiss the notice about alpha/i }).click();
-    assert.ok(!(await page.locator('.notices').innerText()).includes('alpha="2"'));
+    assert.ok(!(await noticesText(page)).includes('alpha="2"'));
   });
 });
 
@@ -42,7 +42,7 @@ test('a typed map the core rejects gives a notice and the 4x4 map', async (t) =>
   await withApp(t, '?lesson=frozenlake&seed=1&map=SFF,FG', async ({ page }) => {
     await waitForApp(page);
     await page.waitForSelector('.notice');
-    assert.match(await page.locator('.notices').innerText(), /map="SFF,FG".*using map=4x4/);
+    assert.match(await noticesText(page), /map="SFF,FG".*using map=4x4/);
     assert.match(await page.locator('#map-link-error').innerText(), /rectangular/);
   });
 });
@@ -144,7 +144,7 @@ test('damaged stored settings are reported and left as they are', async (t) => {
     await page.goto(base);
     await waitForApp(page);
     await page.waitForSelector('.q-learning');
-    assert.match(await page.locator('.notices').innerText(), /alpha="banana" is not valid; using alpha=0.1/);
+    assert.match(await noticesText(page), /alpha="banana" is not valid; using alpha=0.1/);
     assert.equal(await page.evaluate(() => localStorage.getItem('icepole.settings')), '?lesson=qlearning&alpha=banana&seed=4');
   });
 });

@@ -13,6 +13,7 @@ use crate::lessons::cliff_walking::CliffWalkingLesson;
 use crate::lessons::dqn::DqnLesson;
 use crate::lessons::planning::PlanningLesson;
 use crate::lessons::props::LessonProps;
+use crate::lessons::q_learning::QLearningLesson;
 use crate::platform::url;
 use crate::widgets::notices::Notices;
 
@@ -78,6 +79,7 @@ pub fn bundle_app(props: &BundleAppProps) -> Html {
         on_notice,
     };
     let lesson = match settings.lesson {
+        Lesson::QLearning => html! { <QLearningLesson ..props /> },
         Lesson::Planning => html! { <PlanningLesson ..props /> },
         Lesson::CliffWalking => html! { <CliffWalkingLesson ..props /> },
         Lesson::CartPole => html! { <CartPoleLesson ..props /> },

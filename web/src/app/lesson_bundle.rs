@@ -1,4 +1,4 @@
-//! The lessons that come in the second bundle (CartPole and the DQN: see
+//! The lessons that come in the second bundle (all but the MDP and FrozenLake: see
 //! `Lesson::loads_on_demand`). The first lesson's download is capped at 300 KB, so the page
 //! starts with the shell and the opening lessons, and fetches the second bundle (its own small
 //! Yew app, `icepole-more`) when one of its lessons is first opened, then mounts it here.

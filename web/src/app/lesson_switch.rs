@@ -8,7 +8,6 @@ use super::lesson_bundle::BundledLesson;
 use crate::lessons::frozen_lake::FrozenLakeLesson;
 use crate::lessons::mdp::MdpLesson;
 use crate::lessons::props::LessonProps;
-use crate::lessons::q_learning::QLearningLesson;
 
 /// The current lesson.
 #[function_component(LessonSwitch)]
@@ -16,9 +15,12 @@ pub fn lesson_switch(props: &LessonProps) -> Html {
     match props.settings.lesson {
         Lesson::Mdp => html! { <MdpLesson ..props.clone() /> },
         Lesson::FrozenLake => html! { <FrozenLakeLesson ..props.clone() /> },
-        Lesson::QLearning => html! { <QLearningLesson ..props.clone() /> },
         // The second bundle's lessons: loaded when first opened.
-        Lesson::Planning | Lesson::CliffWalking | Lesson::CartPole | Lesson::Dqn => {
+        Lesson::QLearning
+        | Lesson::Planning
+        | Lesson::CliffWalking
+        | Lesson::CartPole
+        | Lesson::Dqn => {
             html! { <BundledLesson settings={props.settings.clone()} /> }
         }
     }

@@ -1,5 +1,6 @@
-//! The second bundle, `icepole-more`: the lessons that do not open the course (CartPole and the
-//! DQN), loaded by the shell when one of them is first opened and mounted where it says; and
+//! The second bundle, `icepole-more`: the lessons after the two that open the course (all but
+//! the MDP and FrozenLake), loaded by the shell when one of them is first opened and mounted
+//! where it says; and
 //! the training workers' code, which runs this same wasm (`web/worker-start.js`), so that it
 //! is downloaded once and never with the first lesson.
 

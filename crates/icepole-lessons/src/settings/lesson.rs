@@ -73,7 +73,7 @@ impl Lesson {
     /// Whether the lesson's code comes in the second bundle, loaded when the lesson is first
     /// opened: the first lesson's download holds only the lessons that open the course.
     pub fn loads_on_demand(self) -> bool {
-        !matches!(self, Lesson::Mdp | Lesson::FrozenLake | Lesson::QLearning)
+        !matches!(self, Lesson::Mdp | Lesson::FrozenLake)
     }
 
     /// The lesson named by `id`, if any.

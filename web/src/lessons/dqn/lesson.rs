@@ -23,6 +23,7 @@ use crate::draw::{cart_pole, network};
 use crate::lessons::props::LessonProps;
 use crate::platform::frame_loop::FrameLoop;
 use crate::platform::media;
+use crate::platform::resize::use_window_size;
 use crate::platform::workers::backend;
 use crate::widgets::caption::captioned;
 use crate::widgets::code_panel::CodePanel;
@@ -46,6 +47,7 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
     let build_error = use_state(|| None::<String>);
     let refresh = use_force_update();
     let seeds = use_seeds(s);
+    let (window_width, _, _) = use_window_size();
 
     // A new run whenever the seed, the recipe or a hyperparameter changes; the old one's
     // runner is terminated, and so is this one's when the lesson closes.
@@ -190,7 +192,7 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
                 active={None} live={Vec::new()}
                 file_name={format!("icepole-dqn-{}-seed-{}.py", s.recipe.id(), s.seed)} />
             <DqnFiles stage={(*stage).clone()} on_loaded={on_loaded} />
-            { seeds.view(s) }
+            { seeds.view(s, window_width) }
         </article>
     }
 }

@@ -1,5 +1,5 @@
 //! The small multiples of "ten seeds of each recipe": one small chart per seed, in rows of
-//! five, each with the survival of every episode so far (grey), its trailing-100 mean (blue)
+//! five (two on a phone, where five would leave each chart too narrow for its title), each with the survival of every episode so far (grey), its trailing-100 mean (blue)
 //! and the line that counts as solved (green), titled with the seed and how its run ended.
 //! Drawn with a few plain canvas calls in the chart style's colours and font and the DQN
 //! charts' series colours: twenty charts with axes and labels from the charting library
@@ -15,8 +15,19 @@ use crate::platform::canvas::context_of;
 
 /// The width the grid is laid out in; the canvas is scaled from it to its displayed size.
 pub const LAYOUT_WIDTH: u32 = 640;
-/// Small charts per row.
+/// Small charts per row on a wide screen.
 pub const COLUMNS: usize = 5;
+/// Below this window width (CSS px) a row holds two small charts.
+const NARROW_WINDOW: u32 = 600;
+
+/// Small charts per row in a window `window_width` CSS pixels wide.
+pub fn columns_for(window_width: u32) -> usize {
+    if window_width < NARROW_WINDOW {
+        2
+    } else {
+        COLUMNS
+    }
+}
 /// Height of one small chart (px).
 pub const PANEL_HEIGHT: u32 = 104;
 /// Room above each chart for its title (px).
@@ -24,9 +35,11 @@ const TITLE: f64 = 18.0;
 /// Space around each chart (px).
 const PAD: f64 = 6.0;
 
-/// The canvas height for `seeds` small charts.
-pub fn canvas_height(seeds: usize) -> u32 {
-    seeds.div_ceil(COLUMNS).max(1) as u32 * PANEL_HEIGHT
+/// The canvas height for `seeds` small charts in rows of `columns`, laid out
+/// [`LAYOUT_WIDTH`] wide (a narrow layout's charts keep their shape, so they are taller).
+pub fn canvas_height(seeds: usize, columns: usize) -> u32 {
+    let cell_height = PANEL_HEIGHT * COLUMNS as u32 / columns.max(1) as u32;
+    seeds.div_ceil(columns.max(1)).max(1) as u32 * cell_height
 }
 
 /// One line through `values` (one per episode) in the box `(x, y, w, h)` whose x axis spans
@@ -50,16 +63,18 @@ fn line(
     ctx.stroke();
 }
 
-/// Every run of one recipe on `canvas`, one small chart each, laid out [`LAYOUT_WIDTH`] wide
-/// and drawn at the canvas's displayed size; `episodes` sets the x axis (the recipe's most
-/// episodes), `solved_at` the solved line.
+/// Every run of one recipe on `canvas`, one small chart each in rows of `columns`, laid out
+/// [`LAYOUT_WIDTH`] wide and drawn at the canvas's displayed size; `episodes` sets the x axis
+/// (the recipe's most episodes), `solved_at` the solved line.
 pub fn draw_seed_grid(
     canvas: &HtmlCanvasElement,
     runs: &[SeedRun],
     episodes: usize,
     solved_at: f64,
+    columns: usize,
     dark: bool,
 ) {
+    let columns = columns.max(1);
     let st = ChartStyle::fit(canvas, dark);
     let Some(ctx) = context_of(canvas) else {
         return;
@@ -68,19 +83,22 @@ pub fn draw_seed_grid(
     let width = f64::from(LAYOUT_WIDTH);
     let zoom = st.surface.width / width;
     let _ = ctx.set_transform(zoom, 0.0, 0.0, zoom, 0.0, 0.0);
-    let cell_w = width / COLUMNS as f64;
-    let cell_h = f64::from(PANEL_HEIGHT);
+    let cell_w = width / columns as f64;
+    let cell_h = f64::from(canvas_height(1, columns));
     ctx.set_fill_style_str(&st.background());
     ctx.fill_rect(
         0.0,
         0.0,
         width,
-        cell_h * runs.len().div_ceil(COLUMNS).max(1) as f64,
+        cell_h * runs.len().div_ceil(columns).max(1) as f64,
     );
+    // The canvas keeps its text state between draws (an empty chart's centred message).
+    ctx.set_text_align("left");
+    ctx.set_text_baseline("alphabetic");
     // The page's font, a little under the charts' label size, in layout pixels.
     ctx.set_font(&st.css_font_at((st.label_px() / zoom * 0.85).max(10.0), false));
     for (i, run) in runs.iter().enumerate() {
-        let (x0, y0) = ((i % COLUMNS) as f64 * cell_w, (i / COLUMNS) as f64 * cell_h);
+        let (x0, y0) = ((i % columns) as f64 * cell_w, (i / columns) as f64 * cell_h);
         let area = (
             x0 + PAD,
             y0 + TITLE,

@@ -20,7 +20,9 @@ use icepole_lessons::settings::Settings;
 use web_sys::{HtmlCanvasElement, HtmlInputElement};
 use yew::prelude::*;
 
-use super::seed_charts::{LAYOUT_WIDTH, canvas_height, draw_seed_grid};
+use super::seed_charts::{LAYOUT_WIDTH, canvas_height, columns_for, draw_seed_grid};
+use crate::draw::chart_style::ChartStyle;
+use crate::draw::plot::Plot;
 use crate::platform::clock::now_ms;
 use crate::platform::media;
 use crate::platform::workers::backend;
@@ -166,8 +168,9 @@ impl SeedsHandle {
         })
     }
 
-    /// The panel.
-    pub fn view(&self, s: &Settings) -> Html {
+    /// The panel, laid out for a window `window_width` CSS pixels wide.
+    pub fn view(&self, s: &Settings, window_width: u32) -> Html {
+        let columns = columns_for(window_width);
         let w = self.seeds.borrow();
         let runs = w.runs.as_ref().map(|r| r.borrow());
         let runs = runs.as_deref();
@@ -221,17 +224,32 @@ impl SeedsHandle {
                     <progress max="1" value={runs.map_or(0.0, SeedRuns::progress).to_string()} />
                 </label>
                 <p class="status" id="seeds-status" role="status">{ status }</p>
-                { grid(runs, Recipe::Lesson, s, w.version) }
-                { grid(runs, Recipe::Improved, s, w.version) }
+                { grid(runs, Recipe::Lesson, s, w.version, columns) }
+                { grid(runs, Recipe::Improved, s, w.version, columns) }
             </section>
         }
     }
 }
 
-/// One recipe's small multiples, their seeds' results in the canvas's accessible name.
-fn grid(runs: Option<&SeedRuns>, recipe: Recipe, s: &Settings, version: u64) -> Html {
+/// One recipe's small multiples in rows of `columns`, their seeds' results in the canvas's
+/// accessible name.
+fn grid(
+    runs: Option<&SeedRuns>,
+    recipe: Recipe,
+    s: &Settings,
+    version: u64,
+    columns: usize,
+) -> Html {
     let mine = runs.map(|r| r.of(recipe)).unwrap_or_default();
-    let height = canvas_height(mine.len());
+    // Before any seed runs, room for the empty chart's caption and message.
+    let height = canvas_height(
+        if mine.is_empty() {
+            2 * columns
+        } else {
+            mine.len()
+        },
+        columns,
+    );
     let name = if recipe == Recipe::Lesson {
         "The lesson's recipe"
     } else {
@@ -243,9 +261,11 @@ fn grid(runs: Option<&SeedRuns>, recipe: Recipe, s: &Settings, version: u64) -> 
     }
     let (config, dark) = (s.dqn.apply_to(recipe), media::prefers_dark());
     let draw: DrawChart = Rc::new(move |c: &HtmlCanvasElement| {
-        if !mine.is_empty() {
-            draw_seed_grid(c, &mine, config.episodes, config.solve_mean, dark);
+        if mine.is_empty() {
+            let st = ChartStyle::fit(c, dark);
+            return Plot::empty(c, &st, name, "No seeds have run yet.");
         }
+        draw_seed_grid(c, &mine, config.episodes, config.solve_mean, columns, dark);
         Ok(())
     });
     html! {

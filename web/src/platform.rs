@@ -12,3 +12,4 @@ pub mod random;
 pub mod resize;
 pub mod storage;
 pub mod url;
+pub mod workers;

@@ -15,6 +15,7 @@
 //! - [`animation`]: turning frame timestamps into simulation steps and time budgets;
 //! - [`stats`]: the summaries the charts plot;
 //! - [`files`]: the formats of saved runs and exported Q-tables;
+//! - [`jobs`]: training in a worker: the page's requests, the worker's reports, its loop.
 //! - [`python`]: each run as a Python script on Gymnasium and NumPy that prints what the page
 //!   printed.
 
@@ -25,6 +26,7 @@ pub mod dqn;
 pub mod files;
 pub mod frozen_lake;
 pub mod grid_picture;
+pub mod jobs;
 pub mod mdp;
 pub mod planning;
 pub mod prediction;

@@ -52,6 +52,9 @@ pub struct Settings {
     pub method: PlanMethod,
     /// What the planning lesson plans on.
     pub problem: PlanProblem,
+    /// Whether training may run in Web Workers; `workers=0` makes it run on the page's main
+    /// thread, as it must where workers are unavailable.
+    pub workers: bool,
 }
 
 impl Default for Settings {
@@ -75,6 +78,7 @@ impl Default for Settings {
             seeds: 20,
             method: PlanMethod::Value,
             problem: PlanProblem::Lake,
+            workers: true,
         }
     }
 }
@@ -93,7 +97,8 @@ impl Settings {
     }
 
     /// The lesson's own values for everything but the lesson, the seed and the layout
-    /// (`embed`, `widget`, `present`): what "Restore lesson defaults" gives.
+    /// (`embed`, `widget`, `present`) and whether workers may train: what "Restore lesson
+    /// defaults" gives.
     pub fn lesson_defaults(&self) -> Settings {
         Settings {
             lesson: self.lesson,
@@ -101,6 +106,7 @@ impl Settings {
             embed: self.embed,
             widget: self.widget,
             present: self.present,
+            workers: self.workers,
             ..Settings::default()
         }
     }

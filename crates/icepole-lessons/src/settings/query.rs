@@ -88,6 +88,7 @@ pub fn parse(pairs: &[(String, String)]) -> Parsed {
                 .is_some(),
             "speed" => int_in(v, limits::SPEED).map(|x| s.speed = x).is_some(),
             "embed" => parse_bool(v).map(|b| s.embed = b).is_some(),
+            "workers" => parse_bool(v).map(|b| s.workers = b).is_some(),
             "present" => parse_bool(v).map(|b| s.present = b).is_some(),
             // Checked against the lesson's widgets once the lesson is known.
             "widget" => {
@@ -158,6 +159,7 @@ fn used_value(name: &str, s: &Settings, has_seed: bool) -> String {
         "recipe" => s.recipe.id().into(),
         "draw_every" => s.draw_every.to_string(),
         "embed" => u8::from(s.embed).to_string(),
+        "workers" => u8::from(s.workers).to_string(),
         "present" => u8::from(s.present).to_string(),
         "widget" => "none: the whole lesson".into(),
         "epsilon" => s.epsilon.to_string(),
@@ -199,7 +201,8 @@ fn int_in(v: &str, (low, high): (u32, u32)) -> Option<u32> {
 }
 
 impl Settings {
-    /// The query pairs of these settings, in a stable order; `embed` only when set.
+    /// The query pairs of these settings, in a stable order; `embed` only when set, `workers`
+    /// only when off.
     pub fn to_pairs(&self) -> Vec<(&'static str, String)> {
         let mut out = vec![
             ("lesson", self.lesson.id().to_string()),
@@ -238,6 +241,9 @@ impl Settings {
         }
         if self.embed {
             out.push(("embed", "1".into()));
+        }
+        if !self.workers {
+            out.push(("workers", "0".into()));
         }
         if let Some(widget) = self.widget {
             out.push(("widget", widget.into()));

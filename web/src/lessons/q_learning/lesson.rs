@@ -65,6 +65,7 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
         mode.clone(),
         s.speed,
         key.clone(),
+        s.workers,
         refresh.clone(),
     );
     use_optimum_search(lab.clone(), key.clone(), refresh.clone());

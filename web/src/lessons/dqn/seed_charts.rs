@@ -1,0 +1,128 @@
+//! The small multiples of "ten seeds of each recipe": one small chart per seed, in rows of
+//! five (two on a phone, where five would leave each chart too narrow for its title), each with the survival of every episode so far (grey), its trailing-100 mean (blue)
+//! and the line that counts as solved (green), titled with the seed and how its run ended.
+//! Drawn with a few plain canvas calls in the chart style's colours and font and the DQN
+//! charts' series colours: twenty charts with axes and labels from the charting library
+//! would cost the page's first download about 2 KB, gzipped, for labels too small to read.
+
+use icepole_lessons::dqn::seeds::SeedRun;
+use icepole_lessons::stats::trailing_mean;
+use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+
+use crate::draw::chart_style::ChartStyle;
+use crate::draw::charts::dqn::{EPISODE_RGB, MEAN_RGB, SOLVED_RGB};
+use crate::platform::canvas::context_of;
+
+/// The width the grid is laid out in; the canvas is scaled from it to its displayed size.
+pub const LAYOUT_WIDTH: u32 = 640;
+/// Small charts per row on a wide screen.
+pub const COLUMNS: usize = 5;
+/// Below this window width (CSS px) a row holds two small charts.
+const NARROW_WINDOW: u32 = 600;
+
+/// Small charts per row in a window `window_width` CSS pixels wide.
+pub fn columns_for(window_width: u32) -> usize {
+    if window_width < NARROW_WINDOW {
+        2
+    } else {
+        COLUMNS
+    }
+}
+/// Height of one small chart (px).
+pub const PANEL_HEIGHT: u32 = 104;
+/// Room above each chart for its title (px).
+const TITLE: f64 = 18.0;
+/// Space around each chart (px).
+const PAD: f64 = 6.0;
+
+/// The canvas height for `seeds` small charts in rows of `columns`, laid out
+/// [`LAYOUT_WIDTH`] wide (a narrow layout's charts keep their shape, so they are taller).
+pub fn canvas_height(seeds: usize, columns: usize) -> u32 {
+    let cell_height = PANEL_HEIGHT * COLUMNS as u32 / columns.max(1) as u32;
+    seeds.div_ceil(columns.max(1)).max(1) as u32 * cell_height
+}
+
+/// One line through `values` (one per episode) in the box `(x, y, w, h)` whose x axis spans
+/// `episodes` and y axis `top`.
+fn line(
+    ctx: &CanvasRenderingContext2d,
+    values: &[f64],
+    (x, y, w, h): (f64, f64, f64, f64),
+    episodes: f64,
+    top: f64,
+) {
+    ctx.begin_path();
+    for (e, &v) in values.iter().enumerate() {
+        let (px, py) = (x + w * e as f64 / episodes, y + h - h * v.min(top) / top);
+        if e == 0 {
+            ctx.move_to(px, py);
+        } else {
+            ctx.line_to(px, py);
+        }
+    }
+    ctx.stroke();
+}
+
+/// Every run of one recipe on `canvas`, one small chart each in rows of `columns`, laid out
+/// [`LAYOUT_WIDTH`] wide and drawn at the canvas's displayed size; `episodes` sets the x axis
+/// (the recipe's most episodes), `solved_at` the solved line.
+pub fn draw_seed_grid(
+    canvas: &HtmlCanvasElement,
+    runs: &[SeedRun],
+    episodes: usize,
+    solved_at: f64,
+    columns: usize,
+    dark: bool,
+) {
+    let columns = columns.max(1);
+    let st = ChartStyle::fit(canvas, dark);
+    let Some(ctx) = context_of(canvas) else {
+        return;
+    };
+    let ctx: &CanvasRenderingContext2d = &ctx;
+    let width = f64::from(LAYOUT_WIDTH);
+    let zoom = st.surface.width / width;
+    let _ = ctx.set_transform(zoom, 0.0, 0.0, zoom, 0.0, 0.0);
+    let cell_w = width / columns as f64;
+    let cell_h = f64::from(canvas_height(1, columns));
+    ctx.set_fill_style_str(&st.background());
+    ctx.fill_rect(
+        0.0,
+        0.0,
+        width,
+        cell_h * runs.len().div_ceil(columns).max(1) as f64,
+    );
+    // The canvas keeps its text state between draws (an empty chart's centred message).
+    ctx.set_text_align("left");
+    ctx.set_text_baseline("alphabetic");
+    // The page's font, a little under the charts' label size, in layout pixels.
+    ctx.set_font(&st.css_font_at((st.label_px() / zoom * 0.85).max(10.0), false));
+    for (i, run) in runs.iter().enumerate() {
+        let (x0, y0) = ((i % columns) as f64 * cell_w, (i / columns) as f64 * cell_h);
+        let area = (
+            x0 + PAD,
+            y0 + TITLE,
+            cell_w - 2.0 * PAD,
+            cell_h - TITLE - PAD,
+        );
+        let span = episodes.max(run.lengths.len()).max(10) as f64;
+        let top = run.lengths.iter().copied().max().unwrap_or(0).max(200) as f64 * 1.05;
+        ctx.set_fill_style_str(&st.ink(1.0));
+        let _ = ctx.fill_text(
+            &format!("seed {}: {}", run.seed, run.short_verdict()),
+            x0 + PAD,
+            y0 + TITLE - 5.0,
+        );
+        ctx.set_line_width(1.0);
+        ctx.set_stroke_style_str(&st.ink(0.5));
+        ctx.stroke_rect(area.0, area.1, area.2, area.3);
+        let lengths: Vec<f64> = run.lengths.iter().map(|&l| f64::from(l)).collect();
+        ctx.set_stroke_style_str(&st.colour(EPISODE_RGB));
+        line(ctx, &lengths, area, span, top);
+        ctx.set_stroke_style_str(&st.colour(SOLVED_RGB));
+        line(ctx, &[solved_at, solved_at], area, 1.0, top);
+        ctx.set_line_width(2.0);
+        ctx.set_stroke_style_str(&st.colour(MEAN_RGB));
+        line(ctx, &trailing_mean(&run.lengths, 100), area, span, top);
+    }
+}

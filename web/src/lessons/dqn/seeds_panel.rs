@@ -1,0 +1,305 @@
+//! "Ten seeds of each recipe": the learner picks how many seeds (ten by default), and the
+//! lesson's recipe and the improved one train that many seeds each, from the lesson's seed on,
+//! spread over the workers the browser allows. Small multiples of the survival curves fill in
+//! live, each seed's result shows as it lands, and the tally says how each recipe did. Pause,
+//! resume and cancel at any moment; new settings, or leaving the lesson, cancel.
+//!
+//! A hook and a view of the DQN lesson rather than a component of its own: a component costs
+//! the page's first download another copy of Yew's lifecycle code.
+
+use std::cell::RefCell;
+use std::rc::Rc;
+
+use icepole::limits::PAGE_SEEDS;
+use icepole_lessons::dqn::params::Recipe;
+use icepole_lessons::dqn::report::SeedEnd;
+use icepole_lessons::dqn::seeds::{DEFAULT_SEEDS, RunState, SeedRuns};
+use icepole_lessons::jobs::report::{JobReport, dqn_message};
+use icepole_lessons::jobs::request::JobRequest;
+use icepole_lessons::settings::Settings;
+use web_sys::{HtmlCanvasElement, HtmlInputElement};
+use yew::prelude::*;
+
+use super::seed_charts::{LAYOUT_WIDTH, canvas_height, columns_for, draw_seed_grid};
+use crate::draw::chart_style::ChartStyle;
+use crate::draw::plot::Plot;
+use crate::platform::clock::now_ms;
+use crate::platform::media;
+use crate::platform::workers::backend;
+use crate::platform::workers::pool::{Pool, RunList};
+use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
+use crate::widgets::lesson_text::LessonText;
+
+/// The charts and the text are redrawn at most this often while the seeds train (ms).
+const REDRAW_MS: f64 = 250.0;
+
+impl RunList for SeedRuns {
+    fn next_request(&mut self) -> Option<(usize, JobRequest)> {
+        SeedRuns::next_request(self)
+    }
+
+    fn apply(&mut self, index: usize, report: JobReport) -> Result<(), String> {
+        match report {
+            JobReport::DqnSeed(r) => SeedRuns::apply(self, index, r),
+            _ => Err("a seed's worker sent another kind of report".into()),
+        }
+    }
+
+    fn fail(&mut self, index: usize, why: String) {
+        SeedRuns::fail(self, index, why);
+    }
+}
+
+/// Where the seeds' training is, as the `data-phase` attribute names it.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+enum Phase {
+    #[default]
+    Idle,
+    Running,
+    Paused,
+    Done,
+    Cancelled,
+}
+
+/// Everything the panel keeps between renders.
+pub struct Seeds {
+    count: u64,
+    error: Option<String>,
+    runs: Option<Rc<RefCell<SeedRuns>>>,
+    pool: Option<Pool>,
+    phase: Phase,
+    started_at: f64,
+    took_ms: f64,
+    drawn_at: f64,
+    version: u64,
+}
+
+impl Default for Seeds {
+    fn default() -> Self {
+        Seeds {
+            count: DEFAULT_SEEDS,
+            error: None,
+            runs: None,
+            pool: None,
+            phase: Phase::Idle,
+            started_at: 0.0,
+            took_ms: 0.0,
+            drawn_at: f64::NEG_INFINITY,
+            version: 0,
+        }
+    }
+}
+
+/// The panel's state and a handle to redraw it.
+#[derive(Clone)]
+pub struct SeedsHandle {
+    seeds: Rc<RefCell<Seeds>>,
+    refresh: UseForceUpdateHandle,
+}
+
+/// The panel's state: new settings (and leaving the lesson) cancel the seeds and forget them,
+/// since their results belong to another experiment.
+#[hook]
+pub fn use_seeds(settings: &Settings) -> SeedsHandle {
+    let seeds = use_mut_ref(Seeds::default);
+    let refresh = use_force_update();
+    {
+        let seeds = seeds.clone();
+        use_effect_with(settings.clone(), move |_| {
+            let count = seeds.borrow().count;
+            *seeds.borrow_mut() = Seeds {
+                count,
+                ..Seeds::default()
+            };
+            move || seeds.borrow_mut().pool = None
+        });
+    }
+    SeedsHandle { seeds, refresh }
+}
+
+impl SeedsHandle {
+    /// Starts the seeds (0), pauses or resumes them (1), or cancels them (2).
+    fn act(&self, s: &Settings, which: u8) {
+        let mut w = self.seeds.borrow_mut();
+        match (which, w.phase) {
+            (0, _) => match SeedRuns::new(s.seed, w.count, &s.dqn) {
+                Err(why) => w.error = Some(format!("Cannot train these seeds: {why}.")),
+                Ok(runs) => {
+                    let runs = Rc::new(RefCell::new(runs));
+                    let backend = backend::choose(s.workers);
+                    let pool = Pool::start(&backend, dqn_message, runs.clone(), self.on_change());
+                    (w.error, w.runs, w.pool) = (None, Some(runs), Some(pool));
+                    (w.phase, w.started_at) = (Phase::Running, now_ms());
+                }
+            },
+            (1, Phase::Running) => {
+                w.pool.iter().for_each(Pool::pause);
+                w.phase = Phase::Paused;
+            }
+            (1, Phase::Paused) => {
+                w.pool.iter().for_each(Pool::resume);
+                w.phase = Phase::Running;
+            }
+            (2, _) => (w.pool, w.phase) = (None, Phase::Cancelled),
+            _ => {}
+        }
+        drop(w);
+        self.refresh.force_update();
+    }
+
+    /// What the pool calls after every report: redraws at most every [`REDRAW_MS`], and once
+    /// every seed is over, notes the time taken and lets the pool go (its workers are done).
+    fn on_change(&self) -> Rc<dyn Fn()> {
+        let this = self.clone();
+        Rc::new(move || {
+            let now = now_ms();
+            let mut w = this.seeds.borrow_mut();
+            let finished = w.runs.as_ref().is_some_and(|r| r.borrow().is_finished());
+            if !finished && now - w.drawn_at < REDRAW_MS {
+                return;
+            }
+            w.drawn_at = now;
+            w.version += 1;
+            if finished && w.phase != Phase::Done {
+                (w.phase, w.took_ms, w.pool) = (Phase::Done, now - w.started_at, None);
+            }
+            drop(w);
+            this.refresh.force_update();
+        })
+    }
+
+    /// The panel, laid out for a window `window_width` CSS pixels wide.
+    pub fn view(&self, s: &Settings, window_width: u32) -> Html {
+        let columns = columns_for(window_width);
+        let w = self.seeds.borrow();
+        let runs = w.runs.as_ref().map(|r| r.borrow());
+        let runs = runs.as_deref();
+        let busy = matches!(w.phase, Phase::Running | Phase::Paused);
+        let act = |which: u8| {
+            let (this, s) = (self.clone(), s.clone());
+            Callback::from(move |_: MouseEvent| this.act(&s, which))
+        };
+        let on_count = {
+            let this = self.clone();
+            Callback::from(move |e: Event| {
+                let text = e.target_unchecked_into::<HtmlInputElement>().value();
+                let mut w = this.seeds.borrow_mut();
+                match PAGE_SEEDS.parse(&text) {
+                    Ok(n) => (w.count, w.error) = (n, None),
+                    Err(why) => w.error = Some(format!("Seeds of each recipe: {why}.")),
+                }
+                drop(w);
+                this.refresh.force_update();
+            })
+        };
+        let status = match w.phase {
+            Phase::Idle => String::new(),
+            Phase::Running => "Training the seeds. ".into(),
+            Phase::Paused => "Paused: press Resume to go on. ".into(),
+            Phase::Done => format!("Every seed has finished, in {:.1} s. ", w.took_ms / 1000.0),
+            Phase::Cancelled => "Cancelled: no seed trains any more. ".into(),
+        } + &runs.map(SeedRuns::tally_sentence).unwrap_or_default();
+        let phase_id = ["idle", "running", "paused", "done", "cancelled"][w.phase as usize];
+        html! {
+            <section class="widget dqn-seeds" aria-labelledby="seeds-title" data-phase={phase_id}
+                data-results={runs.map(results_attribute).unwrap_or_default()}>
+                <h3 id="seeds-title">{ "Many seeds of each recipe" }</h3>
+                if !s.embed {
+                    <LessonText part="dqn/seeds" />
+                }
+                <div class="copy-row">
+                    <label for="seeds-count">{ "Seeds of each recipe" }</label>
+                    <input id="seeds-count" type="number" min="1" max={PAGE_SEEDS.max.to_string()}
+                        value={w.count.to_string()} onchange={on_count} disabled={busy} />
+                    <button type="button" onclick={act(0)} disabled={busy}>
+                        { format!("Train {} seeds of each recipe", w.count) }</button>
+                    <button type="button" onclick={act(1)} disabled={!busy}>
+                        { if w.phase == Phase::Paused { "Resume" } else { "Pause" } }</button>
+                    <button type="button" onclick={act(2)} disabled={!busy}>{ "Cancel" }</button>
+                </div>
+                if let Some(message) = w.error.clone() {
+                    <p class="form-error" role="alert">{ message }</p>
+                }
+                <label class="progress-label">{ "Seeds finished" }
+                    <progress max="1" value={runs.map_or(0.0, SeedRuns::progress).to_string()} />
+                </label>
+                <p class="status" id="seeds-status" role="status">{ status }</p>
+                { grid(runs, Recipe::Lesson, s, w.version, columns) }
+                { grid(runs, Recipe::Improved, s, w.version, columns) }
+            </section>
+        }
+    }
+}
+
+/// One recipe's small multiples in rows of `columns`, their seeds' results in the canvas's
+/// accessible name.
+fn grid(
+    runs: Option<&SeedRuns>,
+    recipe: Recipe,
+    s: &Settings,
+    version: u64,
+    columns: usize,
+) -> Html {
+    let mine = runs.map(|r| r.of(recipe)).unwrap_or_default();
+    // Before any seed runs, room for the empty chart's caption and message.
+    let height = canvas_height(
+        if mine.is_empty() {
+            2 * columns
+        } else {
+            mine.len()
+        },
+        columns,
+    );
+    let name = if recipe == Recipe::Lesson {
+        "The lesson's recipe"
+    } else {
+        "The improved recipe"
+    };
+    let mut label = format!("{name}: the survival per episode of each seed.");
+    for r in &mine {
+        label.push_str(&format!(" Seed {}: {}.", r.seed, r.verdict()));
+    }
+    let (config, dark) = (s.dqn.apply_to(recipe), media::prefers_dark());
+    let draw: DrawChart = Rc::new(move |c: &HtmlCanvasElement| {
+        if mine.is_empty() {
+            let st = ChartStyle::fit(c, dark);
+            return Plot::empty(c, &st, name, "No seeds have run yet.");
+        }
+        draw_seed_grid(c, &mine, config.episodes, config.solve_mean, columns, dark);
+        Ok(())
+    });
+    html! {
+        <figure class="seed-grid">
+            <ChartCanvas id={format!("seeds-{}", recipe.id())} version={version} draw={draw}
+                width={LAYOUT_WIDTH} height={height} label={label} />
+            <figcaption>{ name }</figcaption>
+        </figure>
+    }
+}
+
+/// Every finished seed as `recipe:seed:solved-after:episodes:steps`, each followed by a space
+/// (`none` where it did not solve, `failed:0:0` where it stopped): what the end-to-end tests
+/// compare with the command line's `--json` lines.
+fn results_attribute(runs: &SeedRuns) -> String {
+    let mut out = String::new();
+    for run in runs.runs() {
+        let RunState::Done(end) = &run.state else {
+            continue;
+        };
+        let (after, episodes, steps) = match end {
+            SeedEnd::Solved {
+                after,
+                episodes,
+                env_steps,
+            } => (after.to_string(), *episodes, *env_steps),
+            SeedEnd::Unsolved {
+                episodes,
+                env_steps,
+            } => ("none".into(), *episodes, *env_steps),
+            SeedEnd::Failed { .. } => ("failed".into(), 0, 0),
+        };
+        let (recipe, seed) = (run.recipe.id(), run.seed);
+        out.push_str(&format!("{recipe}:{seed}:{after}:{episodes}:{steps} "));
+    }
+    out
+}

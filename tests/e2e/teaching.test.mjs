@@ -225,3 +225,55 @@ test('the lesson\'s two runs as presets, each ending with the lesson\'s Rewards 
     }
   });
 });
+
+test('the Q-table as the agent holds it: numbers by observation, filled in by the same run', async (t) => {
+  await withApp(t, '?lesson=qlearning&seed=3&map=4x4&slippery=0&alpha=0.1&gamma=0.95&episodes=2000', async ({ page }) => {
+    await waitForApp(page);
+    await page.getByLabel('See it as the agent does: numbers only').check();
+    const table = page.locator('#q-agent-table');
+    const cells = () => table.locator('tbody tr').evaluateAll((rows) => rows.map((r) => [...r.cells].map((c) => c.textContent)));
+    let rows = await cells();
+    assert.equal(rows.length, 16);
+    assert.ok(rows.every((r, s) => r[0] === String(s) && r.slice(1).every((v) => v === '0.000')), JSON.stringify(rows));
+    assert.match(await page.locator('#q-agent-readout').innerText(), /No step yet/);
+    // The agent's view has no tiles: no lake canvas, no words for moves.
+    assert.equal(await page.locator('#q-canvas').count(), 0);
+    const step = page.getByRole('button', { name: /^Step/ });
+    await step.click();
+    const readout = await page.locator('#q-agent-readout').innerText();
+    const m = readout.match(/Episode 1, step 1: in observation 0 the agent took action (\d), was paid 0 and now observes (\d+)\./);
+    assert.ok(m, readout);
+    assert.equal(await table.locator('tr.current th').innerText(), m[2]);
+    assert.equal(await table.locator('td.updated').count(), 1);
+    // The same run trained to the end: the step into the goal (from 14, action 2) is worth
+    // about 1, and the terminal squares (the holes, the goal) never get a value.
+    await page.getByRole('button', { name: /^Fast/ }).click();
+    await page.waitForFunction(() => /2000 of 2000 episodes/.test(document.getElementById('q-summary').textContent), null, { timeout: 30_000 });
+    rows = await cells();
+    assert.equal(rows[14][3], '1.000', JSON.stringify(rows[14]));
+    for (const terminal of [5, 7, 11, 12, 15]) assert.deepEqual(rows[terminal].slice(1), ['0.000', '0.000', '0.000', '0.000']);
+    assert.ok(rows.filter((r) => r.slice(1).some((v) => v !== '0.000')).length >= 6, JSON.stringify(rows));
+  });
+});
+
+test('DQN: predict how many seeds the lesson\'s recipe solves; the seeds answer', async (t) => {
+  await withApp(t, '?lesson=dqn&seed=3', async ({ page }) => {
+    await waitForApp(page);
+    await page.locator('#seeds-count').fill('3');
+    await page.locator('#seeds-count').press('Tab');
+    const prompt = page.locator('#dqn-seeds-prompt');
+    assert.match(await prompt.innerText(), /3 seeds \(from seed 3 on\)/);
+    const run = page.getByRole('button', { name: 'Run it: train 3 seeds of each recipe' });
+    assert.ok(await run.isDisabled(), 'the run waits for a prediction');
+    await prompt.getByRole('radio').nth(1).check();
+    await run.click();
+    const answer = await page.locator('#dqn-seeds-answer').innerText({ timeout: 120_000 });
+    const results = (await page.locator('.dqn-seeds').getAttribute('data-results')).trim().split(' ');
+    const solved = (recipe) => results.filter((r) => r.startsWith(`${recipe}:`) && r.split(':')[2] !== 'none').length;
+    assert.equal(results.length, 6);
+    assert.ok(answer.includes(`The lesson's recipe solved ${solved('lesson')} of 3 seeds`), answer);
+    assert.ok(answer.includes(`the improved recipe solved ${solved('improved')} of 3`), answer);
+    const quarter = ['Fewer than a quarter', 'A quarter to a half', 'A half to three quarters', 'Three quarters or more'][Math.min(3, Math.floor((4 * solved('lesson')) / 3))];
+    assert.ok(answer.includes(`“${quarter}”`), answer);
+  });
+});

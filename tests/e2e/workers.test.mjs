@@ -131,7 +131,7 @@ test('pause, resume and cancel, and leaving the lesson, leave nothing running', 
     await openDqn(page);
     await page.locator('#seeds-count').fill('3');
     await page.locator('#seeds-count').blur();
-    await page.getByRole('button', { name: 'Train 3 seeds of each recipe' }).click();
+    await page.getByRole('button', { name: 'Train 3 seeds of each recipe', exact: true }).click();
     await page.waitForFunction(() => /episode [1-9]/.test(document.querySelector('#seeds-improved').getAttribute('aria-label')), null, { timeout: 30_000 });
     assert.ok(await liveWorkers(page) >= 1);
     const label = () => page.locator('#seeds-improved').getAttribute('aria-label');

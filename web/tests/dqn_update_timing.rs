@@ -9,7 +9,7 @@
 //! a ratio of figures from the same minute.
 #![cfg(target_arch = "wasm32")]
 
-use icepole::agents::dqn::{DqnConfig, DqnTrainer};
+use icepole::agents::dqn::{DqnConfig, DqnTrainer, TrainSchedule};
 use icepole::rng::Pcg64;
 use rand_core::SeedableRng;
 use wasm_bindgen_test::{console_log, wasm_bindgen_test, wasm_bindgen_test_configure};
@@ -21,6 +21,11 @@ mod update_workload;
 
 use update_workload::{BATCHES, UpdateWorkload};
 
+/// Work per timing, divided in a debug build: there the figures mean nothing, and a full run
+/// blocks the page long enough (10 s and more under load) for the test runner's WebDriver
+/// calls to time out.
+const WORK_DIVISOR: usize = if cfg!(debug_assertions) { 10 } else { 1 };
+
 fn now() -> f64 {
     web_sys::window().unwrap().performance().unwrap().now()
 }
@@ -31,10 +36,10 @@ fn one_batch64_update_in_wasm() {
     let mut update = || workload.update();
     let first: f64 = (0..BATCHES).map(|_| update()).sum();
     // Warm up past V8's tier-up to optimised code, as criterion warms up natively.
-    for _ in 0..3000 {
+    for _ in 0..3000 / WORK_DIVISOR {
         update();
     }
-    let n = 1000;
+    let n = 1000 / WORK_DIVISOR as u32;
     let rounds: Vec<f64> = (0..7)
         .map(|_| {
             let start = now();
@@ -58,9 +63,15 @@ fn one_batch64_update_in_wasm() {
 #[wasm_bindgen_test]
 fn one_improved_recipe_training_step_in_wasm() {
     let mut trainer = DqnTrainer::new(DqnConfig::improved(), Pcg64::seed_from_u64(0)).unwrap();
-    // Past the 1,000-step warm-up, every step makes one update.
-    trainer.advance(3_000).unwrap();
-    let n = 1000;
+    // Past the warm-up (`learning_starts`), every step makes one update.
+    let warm_up = match DqnConfig::improved().train {
+        TrainSchedule::EverySteps {
+            learning_starts, ..
+        } => learning_starts,
+        TrainSchedule::AfterEachEpisode => 0,
+    };
+    trainer.advance(warm_up + 2_000 / WORK_DIVISOR).unwrap();
+    let n = 1000 / WORK_DIVISOR;
     let rounds: Vec<f64> = (0..5)
         .map(|_| {
             let start = now();

@@ -5,7 +5,8 @@
 //! - in the page: the copy built from those reports ([`mirror`]), its network on one state
 //!   ([`forward`]) and the plan of each animation frame ([`stage`]);
 //! - many seeds of each recipe side by side: each seed's run ([`seed_job`]) and the page's
-//!   tally of them ([`seeds`]).
+//!   tally of them ([`seeds`]), and the question a learner answers before running them
+//!   ([`seeds_prediction`]).
 
 pub mod forward;
 pub mod lesson_job;
@@ -15,5 +16,6 @@ pub mod recipe_text;
 pub mod report;
 pub mod seed_job;
 pub mod seeds;
+pub mod seeds_prediction;
 pub mod session;
 pub mod stage;

@@ -37,16 +37,20 @@ pub fn prediction(props: &PredictionProps) -> Html {
         outcome.as_ref(),
         &on_guess,
         &on_run,
+        false,
     )
 }
 
-/// The prompt drawn from its state: the `guess` so far and the run's `outcome`, if it ran.
+/// The prompt drawn from its state: the `guess` so far and the run's `outcome`, if it ran;
+/// `running` while a run that takes a while (many seeds) is under way, which its own
+/// controls show: the prompt's run button is then disabled.
 pub fn prediction_view(
     q: &Question,
     guess: Option<usize>,
     outcome: Option<&Result<Outcome, String>>,
     on_guess: &Callback<usize>,
     on_run: &Callback<()>,
+    running: bool,
 ) -> Html {
     let id = q.id;
     let revealed = outcome.is_some();
@@ -79,8 +83,12 @@ pub fn prediction_view(
             </fieldset>
             if !revealed {
                 <button type="button" id={format!("{id}-run")} onclick={on_run.reform(|_: MouseEvent| ())}
-                    disabled={guess.is_none()} aria-describedby={format!("{id}-hint")}>{ q.run_label.clone() }</button>
-                <p class="note" id={format!("{id}-hint")}>{ if guess.is_none() { "Pick the answer you expect first." } else { "Now run it and see." } }</p>
+                    disabled={guess.is_none() || running} aria-describedby={format!("{id}-hint")}>{ q.run_label.clone() }</button>
+                <p class="note" id={format!("{id}-hint")}>{ match (guess.is_none(), running) {
+                    (_, true) => "Running: the answer comes when the run is over.",
+                    (true, false) => "Pick the answer you expect first.",
+                    (false, false) => "Now run it and see.",
+                } }</p>
             }
             { reveal }
         </section>

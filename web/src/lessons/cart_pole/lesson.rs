@@ -183,7 +183,7 @@ pub fn cart_pole_lesson(props: &LessonProps) -> Html {
             <Readout state={s.sim.state()} last_push={s.sim.last_push()} />
             <h3>{ "A random agent" }</h3>
             if !props.settings.is_embedded() {
-                { prediction_view(&prediction::question(seed), *guess, outcome.as_ref(), &on_guess, &on_predict) }
+                { prediction_view(&prediction::question(seed), *guess, outcome.as_ref(), &on_guess, &on_predict, false) }
             }
             <PlayControls label="Random agent" playing={s.playing} play_label="Play random agent"
                 on_toggle={on_play} on_step={Some(on_step)} on_reset={on_reset}>

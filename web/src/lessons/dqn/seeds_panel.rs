@@ -14,6 +14,7 @@ use icepole::limits::PAGE_SEEDS;
 use icepole_lessons::dqn::params::Recipe;
 use icepole_lessons::dqn::report::SeedEnd;
 use icepole_lessons::dqn::seeds::{DEFAULT_SEEDS, RunState, SeedRuns};
+use icepole_lessons::dqn::seeds_prediction;
 use icepole_lessons::jobs::report::{JobReport, dqn_message};
 use icepole_lessons::jobs::request::JobRequest;
 use icepole_lessons::settings::Settings;
@@ -29,6 +30,7 @@ use crate::platform::workers::backend;
 use crate::platform::workers::pool::{Pool, RunList};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
 use crate::widgets::lesson_text::LessonText;
+use crate::widgets::prediction::prediction_view;
 
 /// The charts and the text are redrawn at most this often while the seeds train (ms).
 const REDRAW_MS: f64 = 250.0;
@@ -64,6 +66,8 @@ enum Phase {
 /// Everything the panel keeps between renders.
 pub struct Seeds {
     count: u64,
+    /// The learner's prediction of how many of the lesson's seeds solve.
+    guess: Option<usize>,
     error: Option<String>,
     runs: Option<Rc<RefCell<SeedRuns>>>,
     pool: Option<Pool>,
@@ -78,6 +82,7 @@ impl Default for Seeds {
     fn default() -> Self {
         Seeds {
             count: DEFAULT_SEEDS,
+            guess: None,
             error: None,
             runs: None,
             pool: None,
@@ -106,9 +111,10 @@ pub fn use_seeds(settings: &Settings) -> SeedsHandle {
     {
         let seeds = seeds.clone();
         use_effect_with(settings.clone(), move |_| {
-            let count = seeds.borrow().count;
+            let (count, guess) = (seeds.borrow().count, seeds.borrow().guess);
             *seeds.borrow_mut() = Seeds {
                 count,
+                guess,
                 ..Seeds::default()
             };
             move || seeds.borrow_mut().pool = None
@@ -192,6 +198,26 @@ impl SeedsHandle {
                 this.refresh.force_update();
             })
         };
+        let on_guess = {
+            let this = self.clone();
+            Callback::from(move |i: usize| {
+                this.seeds.borrow_mut().guess = Some(i);
+                this.refresh.force_update();
+            })
+        };
+        let on_predict = {
+            let (this, s) = (self.clone(), s.clone());
+            Callback::from(move |()| this.act(&s, 0))
+        };
+        let lesson_config = s.dqn.apply_to(Recipe::Lesson);
+        let question = seeds_prediction::question(
+            s.seed,
+            w.count,
+            lesson_config.episodes,
+            lesson_config.solve_mean,
+            lesson_config.solve_window,
+        );
+        let outcome = runs.and_then(seeds_prediction::outcome).map(Ok);
         let status = match w.phase {
             Phase::Idle => String::new(),
             Phase::Running => "Training the seeds. ".into(),
@@ -207,6 +233,7 @@ impl SeedsHandle {
                 if !s.embed {
                     <LessonText part="dqn/seeds" />
                 }
+                { prediction_view(&question, w.guess, outcome.as_ref(), &on_guess, &on_predict, busy) }
                 <div class="copy-row">
                     <label for="seeds-count">{ "Seeds of each recipe" }</label>
                     <input id="seeds-count" type="number" min="1" max={PAGE_SEEDS.max.to_string()}

@@ -9,11 +9,13 @@ use std::rc::Rc;
 use icepole_lessons::files::saved_run::{self, SavedRun};
 use icepole_lessons::python::q_learning::values as python_values;
 use icepole_lessons::python::{Tag, templates::Q_LEARNING};
+use icepole_lessons::q_learning::agent_table::agent_table;
 use icepole_lessons::q_learning::lab::{Lab, Mode, Snapshot};
 use icepole_lessons::q_learning::view::QLearningView;
 use icepole_lessons::q_learning::{predictions, row_only, shaped_reward};
 use yew::prelude::*;
 
+use super::agent_table_view::agent_table_view;
 use super::compare_panel::CompareRuns;
 use super::files_panel::QFiles;
 use super::training_loop::{save, use_optimum_search, use_training_loop};
@@ -125,6 +127,11 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
     drop(l);
 
     let summary = view.summary(episodes);
+    let agent_view = use_state(|| false);
+    let on_agent_view = {
+        let agent_view = agent_view.clone();
+        Callback::from(move |_: Event| agent_view.set(!*agent_view))
+    };
     let (active, values) = match view.update {
         Some(u) => (
             Some(Tag::Update),
@@ -172,11 +179,19 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
             }
             if s.shows("training") {
             <div class="widget q-widget" data-widget="training">
-                <div class="q-grid-and-numbers">
-                    <LakeCanvas picture={view.picture.clone()} label={view.grid_label(&map)}
-                        size={if map.cols() > 4 { 560 } else { 420 }} id="q-canvas" />
-                    <QUpdatePanel update={view.update} map={map.clone()} alpha={s.alpha} gamma={s.gamma} />
+                <div class="field inline">
+                    <input id="q-field-agent-view" type="checkbox" checked={*agent_view} onchange={on_agent_view} />
+                    <label for="q-field-agent-view">{ "See it as the agent does: numbers only" }</label>
                 </div>
+                if *agent_view {
+                    { agent_table_view(&agent_table(&view, map.len())) }
+                } else {
+                    <div class="q-grid-and-numbers">
+                        <LakeCanvas picture={view.picture.clone()} label={view.grid_label(&map)}
+                            size={if map.cols() > 4 { 560 } else { 420 }} id="q-canvas" />
+                        <QUpdatePanel update={view.update} map={map.clone()} alpha={s.alpha} gamma={s.gamma} />
+                    </div>
+                }
                 <PlayControls label="Training" playing={running} play_label="Train"
                     {on_toggle} on_step={Some(on_step)} step_disabled={running} {on_reset}>
                     <button type="button" onclick={on_fast} disabled={*mode == Mode::Fast}

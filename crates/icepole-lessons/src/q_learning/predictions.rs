@@ -25,21 +25,9 @@ pub fn lesson_run(s: &Settings, slippery: bool) -> Settings {
     }
 }
 
-/// The lesson's settings with `slippery` ice and `seed`.
-fn lesson_settings(slippery: bool, seed: u64) -> Settings {
-    Settings {
-        alpha: FROZEN_LAKE.alpha,
-        gamma: FROZEN_LAKE.gamma,
-        episodes: FROZEN_LAKE.episodes,
-        slippery,
-        seed,
-        ..Settings::default()
-    }
-}
-
 /// The lesson's run's goal counts per tenth.
 fn lesson_counts(slippery: bool, seed: u64) -> Vec<usize> {
-    let s = lesson_settings(slippery, seed);
+    let s = FROZEN_LAKE.settings(slippery, seed);
     bucket_goal_counts(&returns_of(&Map::four_by_four(), slippery, seed, &s), 10)
 }
 

@@ -15,7 +15,6 @@ use rand_core::SeedableRng as _;
 
 use super::training::{config, returns_of};
 use crate::prediction::{Outcome, Question};
-use crate::settings::Settings;
 use crate::settings::lesson_defaults::FROZEN_LAKE;
 
 /// FrozenLake (with its time limit) seen through its row alone.
@@ -69,22 +68,11 @@ impl TabularEnvironment for RowOnly {
 
 /// The lesson's training on firm ice seen by row: goal counts per tenth.
 pub fn row_only_counts(seed: u64) -> Result<Vec<usize>, String> {
-    let settings = firm_settings(seed);
+    let settings = FROZEN_LAKE.settings(false, seed);
     let env = RowOnly::new(FrozenLake::new(Map::four_by_four(), false));
     let mut run = QLearning::new(env, config(&settings)).map_err(|e| e.to_string())?;
     run.run(&mut Pcg64::seed_from_u64(seed));
     Ok(bucket_goal_counts(run.returns(), 10))
-}
-
-fn firm_settings(seed: u64) -> Settings {
-    Settings {
-        alpha: FROZEN_LAKE.alpha,
-        gamma: FROZEN_LAKE.gamma,
-        episodes: FROZEN_LAKE.episodes,
-        slippery: false,
-        seed,
-        ..Settings::default()
-    }
 }
 
 /// Episodes per tenth of the lesson's run.
@@ -111,7 +99,7 @@ pub fn question(seed: u64) -> Question {
 /// The run's answer, beside the full-state run with the same seed.
 pub fn outcome(seed: u64) -> Result<Outcome, String> {
     let partial = row_only_counts(seed)?;
-    let s = firm_settings(seed);
+    let s = FROZEN_LAKE.settings(false, seed);
     let full = bucket_goal_counts(&returns_of(&Map::four_by_four(), false, seed, &s), 10);
     let last = partial.last().copied().unwrap_or(0);
     let answer = match last {

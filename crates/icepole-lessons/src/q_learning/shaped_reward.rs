@@ -13,7 +13,6 @@ use rand_core::SeedableRng;
 
 use super::training::config;
 use crate::prediction::{Outcome, Question};
-use crate::settings::Settings;
 use crate::settings::lesson_defaults::FROZEN_LAKE;
 
 /// The bonus for landing on ice. Kept forever, it is worth 0.1 / (1 - 0.95) = 2 to the lesson's
@@ -54,14 +53,7 @@ pub fn trained_walk(seed: u64, bonus: f64) -> Result<GreedyWalk, String> {
     };
     let map = Map::four_by_four();
     let env = FrozenLake::with_options(map.clone(), options).map_err(|e| e.to_string())?;
-    let settings = Settings {
-        alpha: FROZEN_LAKE.alpha,
-        gamma: FROZEN_LAKE.gamma,
-        episodes: FROZEN_LAKE.episodes,
-        slippery: false,
-        seed,
-        ..Settings::default()
-    };
+    let settings = FROZEN_LAKE.settings(false, seed);
     let mut rng = Pcg64::seed_from_u64(seed);
     let mut run = QLearning::new(env.clone().with_time_limit(), config(&settings))
         .map_err(|e| e.to_string())?;

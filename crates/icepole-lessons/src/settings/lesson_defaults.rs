@@ -20,6 +20,21 @@ pub struct LearningDefaults {
     pub slippery: bool,
 }
 
+impl LearningDefaults {
+    /// The default settings with these learning settings, on `slippery` ground and with
+    /// `seed`: the run a lesson's own examples and predictions make.
+    pub fn settings(&self, slippery: bool, seed: u64) -> Settings {
+        Settings {
+            alpha: self.alpha,
+            gamma: self.gamma,
+            episodes: self.episodes,
+            slippery,
+            seed,
+            ..Settings::default()
+        }
+    }
+}
+
 /// The FrozenLake lessons' settings (the first lesson's code).
 pub const FROZEN_LAKE: LearningDefaults = LearningDefaults {
     alpha: 0.1,
@@ -82,6 +97,14 @@ impl Settings {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_lessons_own_run_has_its_learning_settings() {
+        let s = CLIFF_WALKING.settings(true, 12);
+        assert_eq!((s.alpha, s.gamma, s.episodes), (0.5, 1.0, 500));
+        assert_eq!((s.slippery, s.seed), (true, 12));
+        assert_eq!(s.lesson, Settings::default().lesson);
+    }
 
     #[test]
     fn lessons_with_the_same_defaults_keep_the_learners_values() {

@@ -11,14 +11,49 @@ use std::path::{Path, PathBuf};
 
 use icepole::env::frozen_lake::Map;
 use icepole_lessons::dqn::params::Recipe;
-use icepole_lessons::python::templates::{CART_POLE, DQN, FROZEN_LAKE, MDP, Q_LEARNING};
-use icepole_lessons::python::{Script, cart_pole, dqn, frozen_lake, mdp, q_learning};
-use icepole_lessons::settings::{MapChoice, Settings};
+use icepole_lessons::planning::Problem;
+use icepole_lessons::python::templates::{CART_POLE, DQN, FROZEN_LAKE, MDP, PLANNING, Q_LEARNING};
+use icepole_lessons::python::{Script, cart_pole, dqn, frozen_lake, mdp, planning, q_learning};
+use icepole_lessons::settings::{MapChoice, PlanMethod, Settings};
 
 fn write(dir: &Path, name: &str, script: &str, expected: Option<&str>) -> std::io::Result<()> {
     fs::write(dir.join(format!("{name}.py")), script)?;
     if let Some(expected) = expected {
         fs::write(dir.join(format!("{name}.expected")), expected)?;
+    }
+    Ok(())
+}
+
+/// The Planning lesson's exports: both methods on several lakes, firm and slippery, and on the
+/// three-state MDP, over a few discounts (gamma = 1 included: it converges on the lake and is
+/// refused, or stopped, on the never-ending MDP).
+fn planning_cases(dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
+    let typed: icepole::env::frozen_lake::Map = "SFFH,FHFF,FFFG".parse()?;
+    let lake = |map: &icepole::env::frozen_lake::Map, slippery| Problem::Lake {
+        map: map.clone(),
+        slippery,
+    };
+    let cases = [
+        ("4x4-1", lake(&Map::four_by_four(), true), 0.95),
+        ("4x4-1", lake(&Map::four_by_four(), true), 0.5),
+        ("4x4-0", lake(&Map::four_by_four(), false), 0.9),
+        ("4x4-0", lake(&Map::four_by_four(), false), 1.0),
+        ("8x8-1", lake(&Map::eight_by_eight(), true), 0.99),
+        ("8x8-0", lake(&Map::eight_by_eight(), false), 0.95),
+        ("typed-1", lake(&typed, true), 1.0),
+        ("typed-0", lake(&typed, false), 0.8),
+        ("mdp", Problem::ThreeState, 0.9),
+        ("mdp", Problem::ThreeState, 0.2),
+        ("mdp", Problem::ThreeState, 1.0),
+    ];
+    for (name, problem, gamma) in &cases {
+        for method in PlanMethod::ALL {
+            let case = format!("planning-{}-{name}-{gamma}", method.id());
+            let script =
+                Script::fill(PLANNING.text, &planning::values(problem, method, *gamma))?.text();
+            let expected = planning::output(problem, method, *gamma);
+            write(dir, &case, &script, Some(&expected))?;
+        }
     }
     Ok(())
 }
@@ -101,6 +136,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let values = dqn::values(&recipe.config(), recipe.id(), 5);
         write(&dir, &case, &Script::fill(DQN.text, &values)?.text(), None)?;
     }
+    planning_cases(&dir)?;
     println!("wrote the exports to {}", dir.display());
     Ok(())
 }

@@ -12,6 +12,7 @@ pub mod cart_pole;
 pub mod dqn;
 pub mod frozen_lake;
 pub mod mdp;
+pub mod planning;
 pub mod q_learning;
 pub mod script;
 pub mod templates;

@@ -203,6 +203,20 @@ impl Session {
         }
     }
 
+    /// The `q(s, a)` of every action in `state` as the last value-iteration sweep computed
+    /// them (the state's new value is the largest); `None` before the first sweep, for a state
+    /// that does not exist, and for policy iteration.
+    pub fn last_q(&self, state: usize) -> Option<Vec<f64>> {
+        match &self.planner {
+            Some(Planner::Value(vi)) if vi.sweeps() > 0 => {
+                let n_actions = vi.q_values().len() / self.problem.n_states().max(1);
+                let row = vi.q_values().chunks(n_actions.max(1)).nth(state)?;
+                Some(row.to_vec())
+            }
+            _ => None,
+        }
+    }
+
     /// Whether the next policy-iteration step is an improvement (its evaluation converged).
     pub fn improves_next(&self) -> bool {
         matches!(&self.planner, Some(Planner::Policy(pi)) if pi.is_evaluated())

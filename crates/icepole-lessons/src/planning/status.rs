@@ -10,7 +10,7 @@ use super::session::{Outcome, Session};
 use crate::settings::PlanMethod;
 
 /// `0.0123` from a thousandth up, `1.2e-5` below, `0` for zero.
-pub(super) fn change_text(delta: f64) -> String {
+pub(crate) fn change_text(delta: f64) -> String {
     if delta == 0.0 {
         "0".into()
     } else if delta >= 1e-3 {

@@ -15,6 +15,14 @@ pub enum Tag {
     Return,
     /// The summary is printed.
     Summary,
+    /// A planner's sweep: every state backed up once, from the values before it.
+    Sweep,
+    /// One state's Bellman backup: the `q` of each of its actions.
+    Backup,
+    /// One sweep of policy evaluation.
+    Evaluate,
+    /// Policy improvement: the greedy policy for the evaluated values.
+    Improve,
 }
 
 /// One line of a script.
@@ -94,6 +102,10 @@ impl Tag {
             "update" => Tag::Update,
             "return" => Tag::Return,
             "summary" => Tag::Summary,
+            "sweep" => Tag::Sweep,
+            "backup" => Tag::Backup,
+            "evaluate" => Tag::Evaluate,
+            "improve" => Tag::Improve,
             _ => return None,
         })
     }

@@ -41,3 +41,9 @@ pub const DQN: Template = Template {
     path: "python/dqn.py",
     text: include_str!("../../python/dqn.py"),
 };
+
+/// The Planning lesson's value iteration and policy iteration.
+pub const PLANNING: Template = Template {
+    path: "python/planning.py",
+    text: include_str!("../../python/planning.py"),
+};

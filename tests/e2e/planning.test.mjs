@@ -4,6 +4,7 @@
 // changing, and what gamma = 1 comes to.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
+import { readFile } from 'node:fs/promises';
 import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget } from '../harness.mjs';
 
 // Start the server and the browser at the top level, so their `after` hooks close them when
@@ -212,6 +213,95 @@ test('the URL keeps the method and the problem, and checks them', async (t) => {
     assert.ok(notices.some((n) => n.includes('problem="chess" is not valid; using problem=lake')), notices.join('\n'));
     const q = new URL(page.url()).searchParams;
     assert.deepEqual([q.get('method'), q.get('problem')], ['value', 'lake']);
+  });
+});
+
+/** Opens the code panel and waits for its script. */
+async function openCode(page) {
+  await page.locator('#plan-code summary').click();
+  await page.waitForSelector('#plan-code pre.code');
+}
+const litLine = (page) => page.locator('#plan-code .code-line.active').innerText();
+const codeValues = (page) => page.locator('#plan-code .code-values').innerText();
+
+test('the code panel lights the line of each step with the numbers the page shows, and downloads the script', async (t) => {
+  await withApp(t, SLIPPERY, async ({ page, screenshot }) => {
+    await waitForApp(page);
+    await openCode(page);
+    assert.match(await litLine(page), /V = np\.zeros\(n_states\)/);
+    assert.match(await codeValues(page), /V = 0 everywhere/);
+    for (let i = 0; i < 3; i += 1) await step(page);
+    // Picking a cell lights one state's backup, with the q of each action the backup panel shows.
+    await clickCell(page, 14, 4);
+    assert.match(await litLine(page), /q = \[backup\(V, s, a\)/);
+    const qs = await page.locator('#plan-backup tbody tr').evaluateAll((rows) => rows.map((r) => Number(r.dataset.q).toFixed(4)));
+    assert.match(await codeValues(page), new RegExp(`s = 14, q = \\[${qs.join(', ')}\\]`));
+    // Step lights the sweep, with its number, its largest change and that state's new value.
+    await step(page);
+    assert.match(await litLine(page), /value_iteration_sweep\(V\)/);
+    const best = Math.max(...qs.map(Number)).toFixed(4);
+    const values = await codeValues(page);
+    const change = (await status(page)).match(/^Sweep 4: the largest change was ([\d.e-]+)\./)[1];
+    assert.match(values, new RegExp(`sweep = 4, delta = ${change}, s = 14, q = \\[${qs.join(', ')}\\], V\\[s\\] = ${best}`));
+    assert.equal((await valueTable(page))[3][2], best);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator('#plan-code').getByRole('button', { name: 'Download as Python' }).click(),
+    ]);
+    assert.equal(download.suggestedFilename(), 'icepole-planning-value-4x4-slippery-gamma-0.95.py');
+    const text = (await readFile(await download.path())).toString();
+    assert.match(text, /env = gym\.make\("FrozenLake-v1", desc=\["SFFF", "FHFH", "FFFH", "HFFG"\], is_slippery=True\)/);
+    assert.match(text, /^METHOD = "value" .*\nGAMMA = 0\.95$/m);
+    assert.doesNotMatch(text, /# @|\{\{/, 'the template markers are gone');
+    await screenshot('code-panel');
+    assert.deepEqual(await seriousAxeViolations(page), []);
+  });
+  await withApp(t, `${FIRM}&method=policy`, async ({ page }) => {
+    await waitForApp(page);
+    await openCode(page);
+    await step(page);
+    assert.match(await litLine(page), /evaluation_sweep\(V, policy\)/);
+    assert.match(await codeValues(page), /sweep = 1, delta = [\d.e-]+, s = 0, policy\[s\] = 0, V\[s\] = 0\.0000/);
+    let text = '';
+    for (let i = 0; i < 2000 && !/^Improvement 1 /.test(text); i += 1) {
+      await step(page);
+      text = await status(page);
+    }
+    const count = Number(text.match(/^Improvement 1 changed the action in (\d+) state/)[1]);
+    assert.match(await litLine(page), /improve\(V, policy\)/);
+    const changed = (await codeValues(page)).match(/improvement = 1, changed = \[([\d, ]*)\]/)[1];
+    assert.equal(changed.split(', ').length, count, changed);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator('#plan-code').getByRole('button', { name: 'Download as Python' }).click(),
+    ]);
+    assert.equal(download.suggestedFilename(), 'icepole-planning-policy-4x4-firm-gamma-0.95.py');
+    assert.match((await readFile(await download.path())).toString(), /is_slippery=False\)[\s\S]*^METHOD = "policy"/m);
+  });
+});
+
+test('predict, then run: the reveal gives the improvements and sweeps that the page\'s own runs show', async (t) => {
+  await withApp(t, `${SLIPPERY}&method=policy`, async ({ page, screenshot }) => {
+    await waitForApp(page);
+    const prompt = page.locator('#plan-improvements-prompt');
+    await prompt.scrollIntoViewIfNeeded();
+    assert.equal(await page.locator('#plan-improvements-run').isDisabled(), true, 'no run before a guess');
+    await page.getByLabel('100 or more').check();
+    await page.locator('#plan-improvements-run').click();
+    const answer = await page.locator('#plan-improvements-answer').innerText();
+    const [, improvements] = answer.match(/Policy iteration made (\d+) improvements/).map(Number);
+    const [, evaluations, valueSweeps] = answer.match(/(\d+) evaluation sweeps in all, .* the (\d+) sweeps value iteration needs/).map(Number);
+    const expected = improvements < 10 ? 'Fewer than 10' : improvements < 100 ? '10 to 99' : '100 or more';
+    assert.ok(answer.startsWith(expected === '100 or more' ? 'You predicted “100 or more”: right.'
+      : `You predicted “100 or more”; the run says “${expected}”.`), answer);
+    await screenshot('prediction');
+    assert.deepEqual(await seriousAxeViolations(page), []);
+    // The page's own runs, on the same lake, give the same numbers.
+    await runToTheEnd(page);
+    assert.match(await status(page), new RegExp(`^Stable after ${evaluations} sweeps and ${improvements} improvements`));
+    await page.getByLabel('Method').selectOption('value');
+    await runToTheEnd(page);
+    assert.match(await status(page), new RegExp(`^Converged after ${valueSweeps} sweeps`));
   });
 });
 

@@ -1,4 +1,4 @@
-"""Value iteration and policy iteration, one sweep at a time, as icepole's Planning lesson runs them.
+"""Value and policy iteration, one sweep at a time, as icepole's Planning lesson runs them.
 
 Settings: {{SETTINGS}}.
 Both planners only read the model P: no episode is played and no random number is drawn. Every
@@ -7,14 +7,17 @@ changes, values and policies printed here are the page's, to the last bit.
 Needs: {{NEEDS}}
 """
 import numpy as np
+{{IMPORTS}}
 
+# The model: P[s][a] lists the outcomes of action a in state s as
+# (probability, next state, reward, terminated).
 {{MODEL}}
 n_states, n_actions = len(P), len(P[0])
 
 METHOD = {{METHOD}}  # "value" or "policy"
 GAMMA = {{GAMMA}}
 TOLERANCE = 1e-12  # a sweep has converged when no value moved by this much or more
-IMPROVEMENT_MARGIN = 1e-9  # policy improvement switches only to an action better by more than this
+IMPROVEMENT_MARGIN = 1e-9  # improvement switches only to an action better by more than this (relative)
 # The page's budget, counted in outcomes backed up: it stops a run that would take too long.
 MAX_WORK = 50_000_000
 OUTCOMES = sum(len(P[s][a]) for s in range(n_states) for a in range(n_actions))

@@ -8,10 +8,12 @@
 //! - [`session`]: the planner stepped sweep by sweep, with its history and how it ended;
 //! - [`backup`]: one state's backup as the page prints it;
 //! - [`status`]: the sentences on how the planning stands;
+//! - [`prediction`]: the lesson's "predict, then run" question, answered by both planners;
 //! - [`picture`] and [`view`]: what the grid, the chart and the sentences show.
 
 pub mod backup;
 pub mod picture;
+pub mod prediction;
 pub mod problem;
 pub mod session;
 pub mod status;

@@ -14,15 +14,13 @@ use crate::planning::session::{Outcome, Session};
 use crate::planning::status::change_text;
 use crate::settings::{MapChoice, PlanMethod, PlanProblem, Settings};
 
-/// The model's lines for the lake: Gymnasium builds the table from the map's rows.
+/// The model's lines for the lake: Gymnasium builds the table from the map's rows (the
+/// script imports `gymnasium as gym` at its top).
 fn lake_model(rows: &str, slippery: bool) -> String {
     let desc: Vec<String> = rows.split(',').map(quoted).collect();
     format!(
-        "import gymnasium as gym\n\n\
-         # Gymnasium's own model of the lake: P[s][a] lists the outcomes of action a in state s\n\
-         # as (probability, next state, reward, terminated).\n\
-         env = gym.make(\"FrozenLake-v1\", desc=[{}], is_slippery={})\n\
-         P = env.unwrapped.P\n\
+        "env = gym.make(\"FrozenLake-v1\", desc=[{}], is_slippery={})\n\
+         P = env.unwrapped.P  # Gymnasium's own table\n\
          START = int(np.argmax(env.unwrapped.initial_state_distrib))  # the S tile",
         desc.join(", "),
         python_bool(slippery)
@@ -33,9 +31,7 @@ fn lake_model(rows: &str, slippery: bool) -> String {
 /// Gymnasium's `P` has.
 fn mdp_model(mdp: &Mdp) -> String {
     let mut out = String::from(
-        "# The first lesson's three-state MDP, written out in the shape of Gymnasium's P: P[s][a]\n\
-         # lists the outcomes of action a in state s as (probability, next state, reward,\n\
-         # terminated). It never ends, so terminated is always False.\nP = {\n",
+        "# The first lesson's MDP, written out: it never ends, so terminated is always False.\nP = {\n",
     );
     for s in 0..mdp.n_states() {
         out.push_str(&format!("    {s}: {{\n"));
@@ -63,23 +59,25 @@ fn mdp_model(mdp: &Mdp) -> String {
 
 /// The values of the template (`python/planning.py`) for `method` on `problem` with `gamma`.
 pub fn values(problem: &Problem, method: PlanMethod, gamma: f64) -> Vec<(&'static str, String)> {
-    let (model, needs) = match problem {
+    let (model, imports, needs) = match problem {
         Problem::Lake { map, slippery } => (
             lake_model(&map.to_string(), *slippery),
+            "import gymnasium as gym",
             "pip install gymnasium numpy",
         ),
-        Problem::ThreeState => (mdp_model(&problem.mdp()), "pip install numpy"),
+        Problem::ThreeState => (mdp_model(&problem.mdp()), "", "pip install numpy"),
     };
     vec![
         (
             "SETTINGS",
             format!(
                 "{} on {}, gamma {gamma}",
-                method.title().to_lowercase(),
+                method.title().to_ascii_lowercase(),
                 problem.describe()
             ),
         ),
         ("NEEDS", needs.to_string()),
+        ("IMPORTS", imports.to_string()),
         ("MODEL", model),
         ("METHOD", quoted(method.id())),
         ("GAMMA", float(gamma)),
@@ -129,8 +127,9 @@ pub fn output(problem: &Problem, method: PlanMethod, gamma: f64) -> String {
         }
         for i in &session.improvements()[improvements..] {
             out.push_str(&format!(
-                "improvement {}: changed {:?}\n",
-                i.number, i.changed
+                "improvement {}: changed {}\n",
+                i.number,
+                state_list(&i.changed)
             ));
         }
         (sweeps, improvements) = (session.deltas().len(), session.improvements().len());
@@ -151,10 +150,16 @@ pub fn output(problem: &Problem, method: PlanMethod, gamma: f64) -> String {
     });
     out.push_str(&format!("V: {}\n", python_list(&session.values())));
     out.push_str(&match session.policy() {
-        Some(p) => format!("policy: {p:?}\n"),
+        Some(p) => format!("policy: {}\n", state_list(&p)),
         None => "policy: None\n".to_string(),
     });
     out
+}
+
+/// `[2, 5]`: states as Python prints a list of them.
+fn state_list(states: &[usize]) -> String {
+    let items: Vec<String> = states.iter().map(usize::to_string).collect();
+    format!("[{}]", items.join(", "))
 }
 
 /// `[0.1234, 0.5]`: values as the page prints them.
@@ -213,7 +218,7 @@ pub fn live(session: &Session, state: usize, picked: bool) -> (Tag, Vec<(String,
         (PlanMethod::Policy, Some(i)) => {
             let mut out = vec![
                 pair("improvement", i.number.to_string()),
-                pair("changed", format!("{:?}", i.changed)),
+                pair("changed", state_list(&i.changed)),
                 pair("s", state.to_string()),
             ];
             if let Some(q) = q_now() {

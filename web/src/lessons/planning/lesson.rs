@@ -7,7 +7,10 @@ use std::rc::Rc;
 
 use icepole_lessons::animation::Pacer;
 use icepole_lessons::planning::view::PlanningView;
-use icepole_lessons::planning::{Problem, Session};
+use icepole_lessons::planning::{Problem, Session, prediction};
+use icepole_lessons::prediction::Outcome;
+use icepole_lessons::python::planning as python;
+use icepole_lessons::python::templates::PLANNING;
 use icepole_lessons::settings::{PlanMethod, PlanProblem, Settings};
 use web_sys::{HtmlInputElement, HtmlSelectElement};
 use yew::prelude::*;
@@ -21,10 +24,12 @@ use crate::platform::clock::now_ms;
 use crate::platform::frame_loop::FrameLoop;
 use crate::platform::media;
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
+use crate::widgets::code_panel::CodePanel;
 use crate::widgets::hyper_fields::HyperFields;
 use crate::widgets::lake_fields::{LakeFields, use_map_notice};
 use crate::widgets::lesson_text::LessonText;
 use crate::widgets::play_controls::PlayControls;
+use crate::widgets::prediction::prediction_view;
 use crate::widgets::speed_field::SpeedField;
 
 /// Milliseconds of sweeping per frame when running to the end.
@@ -70,6 +75,11 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
     let frames = use_mut_ref(|| None::<FrameLoop>);
     let drive = use_state(|| Drive::Still);
     let selected = use_state(|| problem.start());
+    // Whether the learner has picked a state since the last step: the code panel then shows
+    // the backup the next sweep makes there instead of the step just made.
+    let picked = use_mut_ref(|| false);
+    let guess = use_state(|| None::<usize>);
+    let outcome = use_state(|| None::<Result<Outcome, String>>);
     let refresh = use_force_update();
     if session.borrow().0 != key {
         *frames.borrow_mut() = None;
@@ -85,12 +95,13 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
 
     // Play and Run to the end: sweeps a frame at a time until the planning ends.
     {
-        let (session, version, frames, drive_handle, refresh) = (
+        let (session, version, frames, drive_handle, refresh, picked) = (
             session.clone(),
             version.clone(),
             frames.clone(),
             drive.clone(),
             refresh.clone(),
+            picked.clone(),
         );
         use_effect_with((*drive, s.speed, key.clone()), move |(d, speed, _)| {
             *frames.borrow_mut() = None;
@@ -114,6 +125,7 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
                     let ended =
                         *planner.outcome() != icepole_lessons::planning::session::Outcome::Running;
                     drop(guard);
+                    *picked.borrow_mut() = false;
                     *version.borrow_mut() += 1;
                     if ended {
                         drive_handle.set(Drive::Still);
@@ -127,14 +139,16 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
     }
 
     let act = |f: fn(&mut Session)| {
-        let (session, version, drive, refresh) = (
+        let (session, version, drive, refresh, picked) = (
             session.clone(),
             version.clone(),
             drive.clone(),
             refresh.clone(),
+            picked.clone(),
         );
         Callback::from(move |_: MouseEvent| {
             drive.set(Drive::Still);
+            *picked.borrow_mut() = false;
             f(&mut session.borrow_mut().1);
             *version.borrow_mut() += 1;
             refresh.force_update();
@@ -145,14 +159,16 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
     });
     let on_reset = {
         let (problem, method, gamma) = (problem.clone(), s.method, s.gamma);
-        let (session, version, drive, refresh) = (
+        let (session, version, drive, refresh, picked) = (
             session.clone(),
             version.clone(),
             drive.clone(),
             refresh.clone(),
+            picked.clone(),
         );
         Callback::from(move |_: MouseEvent| {
             drive.set(Drive::Still);
+            *picked.borrow_mut() = false;
             session.borrow_mut().1 = Session::new(problem.clone(), method, gamma);
             *version.borrow_mut() += 1;
             refresh.force_update();
@@ -171,9 +187,10 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
     let on_toggle = drive_to(Drive::Playing);
     let on_run = drive_to(Drive::ToTheEnd);
     let on_pick = {
-        let (selected, version) = (selected.clone(), version.clone());
+        let (selected, version, picked) = (selected.clone(), version.clone(), picked.clone());
         Callback::from(move |state: usize| {
             *version.borrow_mut() += 1;
+            *picked.borrow_mut() = true;
             selected.set(state);
         })
     };
@@ -205,7 +222,16 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
     let guard = session.borrow();
     let view = PlanningView::of(&guard.1, chosen);
     let sweeps = guard.1.sweeps();
+    let (active, live) = python::live(&guard.1, chosen, *picked.borrow());
     drop(guard);
+    let on_guess = {
+        let guess = guess.clone();
+        Callback::from(move |i: usize| guess.set(Some(i)))
+    };
+    let on_predict = {
+        let outcome = outcome.clone();
+        Callback::from(move |()| outcome.set(Some(prediction::outcome())))
+    };
     let version = *version.borrow();
     let dark = media::prefers_dark();
     let draw_chart: DrawChart = {
@@ -278,6 +304,8 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
                         </table>
                     </details>
                 }
+                <CodePanel id="plan-code" template={PLANNING} values={python::values(&problem, s.method, s.gamma)}
+                    active={Some(active)} {live} file_name={python::file_name(&s)} />
             </div>
             <HyperFields settings={s.clone()} on_change={props.on_change.clone()} disabled={running} keys={FIELD_KEYS} />
             if s.problem == PlanProblem::Lake {
@@ -285,6 +313,7 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
             }
             if !embed {
                 <LessonText part="planning/policy-iteration" />
+                { prediction_view(&prediction::question(), *guess, outcome.as_ref(), &on_guess, &on_predict) }
             }
         </article>
     }

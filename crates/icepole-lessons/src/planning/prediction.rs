@@ -44,7 +44,8 @@ pub fn question() -> Question {
 /// A session of `method` on the question's lake, run to its end.
 fn finished(method: PlanMethod) -> Session {
     let mut s = Session::new(problem(), method, QUESTION_GAMMA);
-    s.run(|| true);
+    // Plain steps rather than `run` with a closure of its own: one copy less in the bundle.
+    while s.step() {}
     s
 }
 

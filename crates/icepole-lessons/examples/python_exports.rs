@@ -10,10 +10,15 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 use icepole::env::frozen_lake::Map;
+use icepole_lessons::cliff_walking::RaceConfig;
 use icepole_lessons::dqn::params::Recipe;
-use icepole_lessons::python::templates::{CART_POLE, DQN, FROZEN_LAKE, MDP, Q_LEARNING};
-use icepole_lessons::python::{Script, cart_pole, dqn, frozen_lake, mdp, q_learning};
-use icepole_lessons::settings::{MapChoice, Settings};
+use icepole_lessons::python::templates::{
+    CART_POLE, CLIFF_WALKING, DQN, FROZEN_LAKE, MDP, Q_LEARNING,
+};
+use icepole_lessons::python::{
+    Script, cart_pole, cliff_walking, dqn, frozen_lake, mdp, q_learning,
+};
+use icepole_lessons::settings::{Lesson, MapChoice, Settings};
 
 fn write(dir: &Path, name: &str, script: &str, expected: Option<&str>) -> std::io::Result<()> {
     fs::write(dir.join(format!("{name}.py")), script)?;
@@ -101,6 +106,44 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let values = dqn::values(&recipe.config(), recipe.id(), 5);
         write(&dir, &case, &Script::fill(DQN.text, &values)?.text(), None)?;
     }
+    cliff_walking_cases(&dir)?;
     println!("wrote the exports to {}", dir.display());
+    Ok(())
+}
+
+/// The CliffWalking race: every script runs all three agents. Fewer seeds and episodes than the
+/// page's 20 x 500 keep the check to seconds; the cases cover Example 6.6, slippery ground
+/// (far longer episodes), other alpha, gamma and epsilon, no exploration at all (ties
+/// everywhere) and seeds that wrap round past the largest.
+fn cliff_walking_cases(dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
+    let cases = [
+        // (name, first seed, seeds, episodes, alpha, gamma, epsilon, slippery)
+        ("book", 0, 2, 500, 0.5, 1.0, 0.1, false),
+        ("slippery", 5, 2, 60, 0.5, 1.0, 0.1, true),
+        ("tuned", 11, 2, 150, 0.2, 0.9, 0.3, false),
+        ("greedy", u64::MAX, 2, 40, 0.5, 1.0, 0.0, false),
+        ("last-seed", u64::MAX, 1, 20, 0.5, 1.0, 0.1, true),
+    ];
+    for (name, seed, seeds, episodes, alpha, gamma, epsilon, slippery) in cases {
+        let settings = Settings {
+            seed,
+            seeds,
+            episodes,
+            alpha,
+            gamma,
+            epsilon,
+            slippery,
+            ..Settings::default().switched_to(Lesson::CliffWalking)
+        };
+        let config = RaceConfig::from_settings(&settings);
+        let script = Script::fill(CLIFF_WALKING.text, &cliff_walking::values(&config))?.text();
+        let expected = cliff_walking::output(&config)?;
+        write(
+            dir,
+            &format!("cliffwalking-{name}"),
+            &script,
+            Some(&expected),
+        )?;
+    }
     Ok(())
 }

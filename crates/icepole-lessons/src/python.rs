@@ -9,6 +9,7 @@
 //! executed and show the values it touches.
 
 pub mod cart_pole;
+pub mod cliff_walking;
 pub mod dqn;
 pub mod frozen_lake;
 pub mod mdp;

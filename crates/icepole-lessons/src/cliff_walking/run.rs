@@ -1,7 +1,7 @@
 //! One agent on one seed: the core's learner on CliffWalking with its own RNG, stepped an
 //! episode at a time, reporting what it learnt since its last report.
 
-use icepole::agents::QLearning;
+use icepole::agents::{QLearning, QTable};
 use icepole::env::cliff_walking::CliffWalking;
 use icepole::rng::Pcg64;
 use rand_core::SeedableRng;
@@ -80,6 +80,11 @@ impl CliffRun {
     /// Whether the run stopped at [`MAX_STEPS_PER_RUN`] before its last episode.
     pub fn hit_step_limit(&self) -> bool {
         !self.learner.is_finished() && self.learner.env_steps() >= MAX_STEPS_PER_RUN
+    }
+
+    /// The table learnt so far.
+    pub fn q_table(&self) -> &QTable {
+        self.learner.q_table()
     }
 
     /// Which run this is.

@@ -33,6 +33,22 @@ struct AgentTally {
 /// The most moves of a sampled greedy episode on slippery ground (the command line's cap).
 pub const GREEDY_EPISODE_CAP: usize = 1000;
 
+/// Where `policy` goes from the start, as the page draws it: on firm ground its certain walk
+/// (to the goal, or to the first state it comes back to), on slippery ground one episode
+/// sampled from a fresh generator seeded with `seed`, at most [`GREEDY_EPISODE_CAP`] moves.
+/// `None` if `policy` is not one action in `0..4` per state.
+pub fn greedy_walk(policy: &[usize], slippery: bool, seed: u64) -> Option<Walk> {
+    if !slippery {
+        return walk(policy);
+    }
+    let (mut env, mut rng) = (CliffWalking::new(true), Pcg64::seed_from_u64(seed));
+    rollout(&mut env, policy, GREEDY_EPISODE_CAP, &mut rng).map(|e| Walk {
+        reaches_goal: e.terminated,
+        total_reward: e.total_reward,
+        states: e.states,
+    })
+}
+
 /// A distinct greedy path and how many seeds took it.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PathGroup {
@@ -81,20 +97,7 @@ impl Tally {
             return;
         }
         sums.extend_from_slice(&report.reward_sums);
-        agent.walks[seed] = match self.slippery {
-            false => walk(&report.policy),
-            true => {
-                let (mut env, mut rng) = (
-                    CliffWalking::new(true),
-                    Pcg64::seed_from_u64(report.spec.seed),
-                );
-                rollout(&mut env, &report.policy, GREEDY_EPISODE_CAP, &mut rng).map(|e| Walk {
-                    reaches_goal: e.terminated,
-                    total_reward: e.total_reward,
-                    states: e.states,
-                })
-            }
-        };
+        agent.walks[seed] = greedy_walk(&report.policy, self.slippery, report.spec.seed);
         if report.finished {
             agent.finished += 1;
         }

@@ -6,6 +6,7 @@ use icepole::agents::TdAlgorithm;
 use super::lab::CliffLab;
 use super::path_kind::PathKind;
 use super::picture::CliffPicture;
+use super::tally::Tally;
 use crate::stats::moving_average;
 
 /// Episodes each point of the chart averages over (after the mean over seeds).
@@ -62,13 +63,22 @@ fn kinds_sentence(mut counts: [usize; 4]) -> String {
     words.join(", ")
 }
 
+/// Each agent's mean sum of rewards over the last [`SETTLED`] episodes (fewer if fewer have
+/// run), averaged over its seeds, to one decimal: `("Q-learning", "-50.3")`, in
+/// [`TdAlgorithm::ALL`]'s order; `None` before any episode.
+pub fn recent_means(t: &Tally) -> Option<Vec<(&'static str, String)>> {
+    TdAlgorithm::ALL
+        .into_iter()
+        .map(|a| Some((a.name(), format!("{:.1}", t.recent_mean(a, SETTLED)?))))
+        .collect()
+}
+
 /// `Q-learning -50.3, SARSA -26.6, Expected SARSA -20.9`, or `None` before any episode.
-fn recent_means(lab: &CliffLab) -> Option<String> {
-    let t = lab.race().tally();
-    let mut parts = Vec::new();
-    for a in TdAlgorithm::ALL {
-        parts.push(format!("{} {:.1}", a.name(), t.recent_mean(a, SETTLED)?));
-    }
+fn recent_means_sentence(t: &Tally) -> Option<String> {
+    let parts: Vec<String> = recent_means(t)?
+        .into_iter()
+        .map(|(name, mean)| format!("{name} {mean}"))
+        .collect();
     Some(parts.join(", "))
 }
 
@@ -85,7 +95,7 @@ impl CliffView {
             "3 agents x {seeds} seeds, {} episodes each, epsilon {}, alpha {}, gamma {}, {ground} ground",
             c.episodes, c.epsilon, c.alpha, c.gamma
         );
-        let recent = recent_means(lab);
+        let recent = recent_means_sentence(t);
         let window = SETTLED.min(done);
         let status = match (race.is_started(), &recent) {
             (false, _) => {

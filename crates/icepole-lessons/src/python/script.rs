@@ -15,6 +15,12 @@ pub enum Tag {
     Return,
     /// The summary is printed.
     Summary,
+    /// Q-learning's target: the best value of the next state.
+    QLearningTarget,
+    /// SARSA's target: the value of the action it takes next.
+    SarsaTarget,
+    /// Expected SARSA's target: the next state's mean value under the epsilon-greedy policy.
+    ExpectedSarsaTarget,
 }
 
 /// One line of a script.
@@ -94,6 +100,9 @@ impl Tag {
             "update" => Tag::Update,
             "return" => Tag::Return,
             "summary" => Tag::Summary,
+            "q_learning_target" => Tag::QLearningTarget,
+            "sarsa_target" => Tag::SarsaTarget,
+            "expected_sarsa_target" => Tag::ExpectedSarsaTarget,
             _ => return None,
         })
     }

@@ -41,3 +41,9 @@ pub const DQN: Template = Template {
     path: "python/dqn.py",
     text: include_str!("../../python/dqn.py"),
 };
+
+/// The CliffWalking lesson's race: the three agents on the page's seeds.
+pub const CLIFF_WALKING: Template = Template {
+    path: "python/cliff_walking.py",
+    text: include_str!("../../python/cliff_walking.py"),
+};

@@ -1,4 +1,4 @@
-"""Q-learning, SARSA and Expected SARSA on CliffWalking, as icepole's CliffWalking lesson races them.
+"""Q-learning, SARSA and Expected SARSA on CliffWalking, raced as icepole's lesson races them.
 
 {{EPISODES}} episodes per run, seeds {{SEED_TEXT}}, epsilon {{EPSILON}}, alpha {{ALPHA}}, gamma {{GAMMA}}, slippery {{SLIPPERY}}.
 icepole's CliffWalking is Gymnasium's step for step and its random numbers are NumPy's draw
@@ -106,6 +106,5 @@ for agent in AGENTS:
               f"last five {sums[-5:]}, value of the start max Q[{path[0]}] = {Q[path[0]].max()}")
         print(f"  greedy path, {len(path) - 1} moves, {ending}: {' '.join(map(str, path))}")
     settled[agent] = page_mean(runs)
-window = min(SETTLED, EPISODES)
-print(f"Mean sum of rewards over the last {window} episodes: "
-      + ", ".join(f"{agent} {settled[agent]:.1f}" for agent in AGENTS))  # @summary
+means = ", ".join(f"{agent} {settled[agent]:.1f}" for agent in AGENTS)
+print(f"Mean sum of rewards over the last {min(SETTLED, EPISODES)} episodes: {means}")  # @summary

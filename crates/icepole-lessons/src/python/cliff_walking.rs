@@ -191,7 +191,7 @@ mod tests {
         assert!(
             script.lines[script.line_of(Tag::Summary).unwrap()]
                 .text
-                .contains("settled[agent]:.1f")
+                .starts_with("print(f\"Mean sum of rewards over the last {min(SETTLED, EPISODES)} episodes: {means}\")")
         );
         assert_eq!(
             file_name(&c),

@@ -6,15 +6,28 @@
 
 use icepole_lessons::python::templates::Template;
 use icepole_lessons::python::{Script, Tag};
+use yew::html::IntoPropValue;
 use yew::prelude::*;
 
 use crate::platform::{fetch, files};
 
+/// Where the panel fetches its template: a [`Template`]'s path alone. A `template={...}`
+/// prop takes a [`Template`] and keeps only this, so that no template's text is linked into the
+/// page's bundle (holding the whole `Template` in the props kept its text in the wasm).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct TemplatePath(pub &'static str);
+
+impl IntoPropValue<TemplatePath> for Template {
+    fn into_prop_value(self) -> TemplatePath {
+        TemplatePath(self.path)
+    }
+}
+
 /// Properties of [`CodePanel`].
 #[derive(Properties, PartialEq)]
 pub struct CodePanelProps {
-    /// The script's template.
-    pub template: Template,
+    /// The script's template, fetched by its path.
+    pub template: TemplatePath,
     /// The template's values for the settings on screen.
     pub values: Vec<(&'static str, String)>,
     /// What the widget did last, to light its line.
@@ -23,6 +36,9 @@ pub struct CodePanelProps {
     /// The values that line touched, as `(name, value)`.
     #[prop_or_default]
     pub live: Vec<(String, String)>,
+    /// What the status line says while no line is lit; by default it asks for a press.
+    #[prop_or_default]
+    pub idle: Option<AttrValue>,
     /// The download's file name.
     pub file_name: AttrValue,
     /// A stable id (tests find the panel by it).
@@ -32,9 +48,9 @@ pub struct CodePanelProps {
 /// The panel, folded until the learner opens it.
 #[function_component(CodePanel)]
 pub fn code_panel(props: &CodePanelProps) -> Html {
-    let template = use_state(|| fetch::cached(props.template.path).map(Ok));
+    let template = use_state(|| fetch::cached(props.template.0).map(Ok));
     let on_open = {
-        let (template, path) = (template.clone(), props.template.path);
+        let (template, path) = (template.clone(), props.template.0);
         Callback::from(move |_: MouseEvent| {
             if template.is_none() {
                 let template = template.clone();
@@ -86,7 +102,10 @@ fn code(script: &Script, props: &CodePanelProps) -> Html {
     let status = match active {
         Some(line) if !live.is_empty() => format!("Line {}: {live}", line + 1),
         Some(line) => format!("Line {} just ran.", line + 1),
-        None => "Press a button above to see which line it runs.".to_string(),
+        None => props.idle.as_ref().map_or_else(
+            || "Press a button above to see which line it runs.".to_string(),
+            ToString::to_string,
+        ),
     };
     html! {
         <>

@@ -6,6 +6,7 @@ import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
+import { readFile } from 'node:fs/promises';
 import path from 'node:path';
 import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, repoRoot } from '../harness.mjs';
 
@@ -81,16 +82,19 @@ function kindOf(states, reachesGoal) {
   return top === 0 ? 'top' : top === 1 ? 'middle' : 'edge';
 }
 
-/** The command line's greedy paths for `runs` seeds from `seed` (built by `cargo test`). */
-function cliPaths(algo, { seed, runs, epsilon = 0.1, slippery = false }) {
+/** The command line's runs, one JSON object each, for `runs` seeds from `seed` (built by `cargo test`). */
+function cliRuns(algo, { seed, runs, epsilon = 0.1, slippery = false, episodes = 500 }) {
   const cli = [process.env.ICEPOLE_CLI, 'target/release/icepole', 'target/debug/icepole']
     .filter(Boolean).map((p) => path.resolve(repoRoot, p)).find((p) => existsSync(p));
   assert.ok(cli, 'no icepole command line: run `cargo build -p icepole-cli` (or set ICEPOLE_CLI)');
   const args = ['cliffwalking', 'td', '--algo', algo, '--seed', String(seed), '--runs', String(runs),
-    '--epsilon', String(epsilon), '--json', ...(slippery ? ['--slippery'] : [])];
-  return execFileSync(cli, args, { encoding: 'utf8' }).trim().split('\n').map((line) => JSON.parse(line))
-    .map((run) => kindOf(run.greedy_path, run.greedy_return !== null));
+    '--epsilon', String(epsilon), '--episodes', String(episodes), '--json', ...(slippery ? ['--slippery'] : [])];
+  return execFileSync(cli, args, { encoding: 'utf8' }).trim().split('\n').map((line) => JSON.parse(line));
 }
+
+/** The command line's greedy paths for `runs` seeds from `seed`, as kinds. */
+const cliPaths = (algo, options) => cliRuns(algo, options)
+  .map((run) => kindOf(run.greedy_path, run.greedy_return !== null));
 
 /** The most common kind and its count (the first of edge, middle, top, no-goal on ties). */
 function majority(kinds) {
@@ -237,6 +241,68 @@ test('the URL\'s settings are checked, and the lesson opens with Example 6.6', a
     await page.getByLabel('Seeds per agent').press('Tab');
     assert.match(await page.locator('#field-seeds-error').innerText(), /from 1 to 100/);
   });
+});
+
+test('the code panel holds the race in Python, and the download prints the command line\'s numbers', async (t) => {
+  const query = '?lesson=cliffwalking&seed=7&seeds=2&episodes=120&epsilon=0.2';
+  await withApp(t, query, async ({ page, screenshot }) => {
+    await waitForApp(page);
+    await page.locator('#cliff-code summary').click();
+    await page.waitForSelector('#cliff-code pre.code');
+    const code = await page.locator('#cliff-code pre.code').textContent();
+    assert.match(code, /^EPISODES = 120\nALPHA = 0\.5\nEPSILON = 0\.2\nGAMMA = 1\.0\nSLIPPERY = False\nSEEDS = range\(7, 9\)$/m);
+    assert.match(code, /gym\.make\("CliffWalking-v1", is_slippery=SLIPPERY\)/);
+    // Nothing is lit while the runs have not finished.
+    assert.equal(await page.locator('#cliff-code .code-line.active').count(), 0);
+    assert.match(await page.locator('#cliff-code .code-values').innerText(), /No line is lit while the runs train/);
+    await train(page);
+    // After the race the summary line is lit with the means the page's status line shows.
+    assert.match(await page.locator('#cliff-code .code-line.active').innerText(), /^print\(f"Mean sum of rewards over the last/);
+    const status = await page.locator('#cliff-status').innerText();
+    const pageMeans = status.match(/episodes: (.*)\.$/)[1];
+    const values = await page.locator('#cliff-code .code-values').innerText();
+    assert.match(pageMeans, /^Q-learning -?\d+\.\d, SARSA -?\d+\.\d, Expected SARSA -?\d+\.\d$/);
+    assert.equal(values.replace(/^Line \d+: /, '').replaceAll(' = ', ' '), pageMeans, `${values} vs ${status}`);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator('#cliff-code').getByRole('button', { name: 'Download as Python' }).click(),
+    ]);
+    assert.equal(download.suggestedFilename(), 'icepole-cliffwalking-firm-epsilon-0.2-alpha-0.5-gamma-1-120-episodes-seeds-7-8.py');
+    const file = await download.path();
+    const text = (await readFile(file)).toString();
+    assert.ok(text.includes(code.trim()), 'the download is the script on screen');
+    assert.match(text, /^EPSILON = 0\.2$/m);
+    assert.doesNotMatch(text, /# @|\{\{/, 'the template markers are gone');
+    await screenshot('code-panel');
+    assert.deepEqual(await seriousAxeViolations(page), []);
+
+    // Run the download on Gymnasium (the virtual environment scripts/check-python-exports.sh
+    // makes) and compare seed 7 of each agent with the command line's run of the same settings.
+    const python = path.join(repoRoot, '.venv-ref', 'bin', 'python');
+    await t.test('the script prints the command line\'s runs', { skip: !existsSync(python) && 'no .venv-ref: run scripts/check-python-exports.sh once' }, () => {
+      const out = execFileSync(python, [file], { encoding: 'utf8', timeout: 60_000 }).split('\n');
+      for (const [algo, name] of [['q', 'Q-learning'], ['sarsa', 'SARSA'], ['expected-sarsa', 'Expected SARSA']]) {
+        const [run] = cliRuns(algo, { seed: 7, runs: 1, epsilon: 0.2, episodes: 120 });
+        const i = out.findIndex((line) => line.startsWith(`${name}, seed 7: `));
+        assert.ok(i >= 0, `no line for ${name}, seed 7 in\n${out.join('\n')}`);
+        const total = run.returns.reduce((a, b) => a + b, 0);
+        const lastFive = `[${run.returns.slice(-5).join(', ')}]`;
+        assert.ok(out[i].startsWith(`${name}, seed 7: sum of rewards over all 120 episodes ${total}, last five ${lastFive}, `), `${out[i]} vs the CLI's ${total}, ${lastFive}`);
+        const ending = run.greedy_return === null ? 'never reaches the goal' : `return ${run.greedy_return}`;
+        assert.equal(out[i + 1], `  greedy path, ${run.greedy_path.length - 1} moves, ${ending}: ${run.greedy_path.join(' ')}`);
+      }
+      assert.equal(out.at(-2), `Mean sum of rewards over the last 100 episodes: ${pageMeans}`);
+    });
+  }, { viewport: { width: 1280, height: 900 } });
+  await withApp(t, query, async ({ page, screenshot }) => {
+    await waitForApp(page);
+    await page.locator('#cliff-code summary').click();
+    await page.waitForSelector('#cliff-code pre.code');
+    await train(page);
+    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - window.innerWidth);
+    assert.ok(overflow <= 0, `the page is ${overflow} px wider than the screen`);
+    await screenshot('code-panel-phone');
+  }, { viewport: { width: 375, height: 800 } });
 });
 
 for (const [name, options] of [

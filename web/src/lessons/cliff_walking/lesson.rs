@@ -7,7 +7,9 @@ use std::rc::Rc;
 use icepole_lessons::cliff_walking::RaceConfig;
 use icepole_lessons::cliff_walking::lab::CliffLab;
 use icepole_lessons::cliff_walking::path_kind::PathKind;
-use icepole_lessons::cliff_walking::view::{CliffView, SMOOTHING};
+use icepole_lessons::cliff_walking::view::{CliffView, SMOOTHING, recent_means};
+use icepole_lessons::python::cliff_walking as python;
+use icepole_lessons::python::{Tag, templates::CLIFF_WALKING};
 use icepole_lessons::settings::{Settings, limits};
 use web_sys::{HtmlCanvasElement, HtmlInputElement};
 use yew::prelude::*;
@@ -20,6 +22,7 @@ use crate::platform::clock::now_ms;
 use crate::platform::frame_loop::FrameLoop;
 use crate::platform::{canvas, media};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
+use crate::widgets::code_panel::CodePanel;
 use crate::widgets::hyper_fields::HyperFields;
 use crate::widgets::lake_fields::LakeFields;
 use crate::widgets::lesson_text::LessonText;
@@ -118,7 +121,15 @@ pub fn cliff_walking_lesson(props: &LessonProps) -> Html {
     let view = CliffView::of(&l, RaceConfig::clamps_episodes(&s));
     let (playing, finished) = (l.is_playing(), l.race().is_finished());
     let prompt = *l.prompt();
+    // Once every run is over, the script's last line prints each agent's mean: light it.
+    let summary = recent_means(l.race().tally()).filter(|_| finished && l.race().error().is_none());
     drop(l);
+    let live: Vec<(String, String)> = summary
+        .iter()
+        .flatten()
+        .map(|(name, mean)| (name.to_string(), mean.clone()))
+        .collect();
+    let active = (!live.is_empty()).then_some(Tag::Summary);
     // The canvases redraw at most every REDRAW_MS while racing (drawing every frame would take
     // the race's time), and always once it stops.
     let version = {
@@ -176,6 +187,9 @@ pub fn cliff_walking_lesson(props: &LessonProps) -> Html {
                 </div>
                 <ChartCanvas id="cliff-chart" version={version} draw={draw_chart} label={view.chart_label.clone()} />
                 <div class="cliff-grids">{ for grids }</div>
+                <CodePanel id="cliff-code" template={CLIFF_WALKING} values={python::values(&config)}
+                    {active} {live} file_name={python::file_name(&config)}
+                    idle={AttrValue::from("No line is lit while the runs train; when all are over, the last line lights with the means it prints.")} />
             </div>
             <HyperFields settings={s.clone()} on_change={props.on_change.clone()} disabled={playing}
                 keys={FIELD_KEYS} />

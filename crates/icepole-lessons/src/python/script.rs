@@ -23,6 +23,12 @@ pub enum Tag {
     Evaluate,
     /// Policy improvement: the greedy policy for the evaluated values.
     Improve,
+    /// Q-learning's target: the best value of the next state.
+    QLearningTarget,
+    /// SARSA's target: the value of the action it takes next.
+    SarsaTarget,
+    /// Expected SARSA's target: the next state's mean value under the epsilon-greedy policy.
+    ExpectedSarsaTarget,
 }
 
 /// One line of a script.
@@ -106,6 +112,9 @@ impl Tag {
             "backup" => Tag::Backup,
             "evaluate" => Tag::Evaluate,
             "improve" => Tag::Improve,
+            "q_learning_target" => Tag::QLearningTarget,
+            "sarsa_target" => Tag::SarsaTarget,
+            "expected_sarsa_target" => Tag::ExpectedSarsaTarget,
             _ => return None,
         })
     }

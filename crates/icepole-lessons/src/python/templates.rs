@@ -59,3 +59,9 @@ pub const PLANNING: Template = Template {
     path: "python/planning.py",
     text: native_text!("../../python/planning.py"),
 };
+
+/// The CliffWalking lesson's race: the three agents on the page's seeds.
+pub const CLIFF_WALKING: Template = Template {
+    path: "python/cliff_walking.py",
+    text: native_text!("../../python/cliff_walking.py"),
+};

@@ -313,7 +313,7 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
             }
             if !embed {
                 <LessonText part="planning/policy-iteration" />
-                { prediction_view(&prediction::question(), *guess, outcome.as_ref(), &on_guess, &on_predict) }
+                { prediction_view(&prediction::question(), *guess, outcome.as_ref(), &on_guess, &on_predict, false) }
             }
         </article>
     }

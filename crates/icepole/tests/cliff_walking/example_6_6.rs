@@ -9,8 +9,9 @@
 //! (6.4), Expected SARSA -20.9 (2.3). The book's values are read off a figure, so each mean
 //! must be within four standard errors of the book's value plus 2 for the reading
 //! ([`BOOK_READING`]); Expected SARSA must beat SARSA by more than four standard errors of the
-//! difference. A wrong rule fails: with SARSA's target replaced by Q-learning's, SARSA's mean
-//! falls to Q-learning's, 20 units outside its band.
+//! difference, and SARSA must beat Q-learning likewise. The test shows the verdict failing on
+//! wrong rules too: a SARSA or an Expected SARSA whose target is Q-learning's settles where
+//! Q-learning does, some 20 units outside SARSA's band and below SARSA.
 
 use icepole::agents::{QLearning, QLearningConfig, TdAlgorithm};
 use icepole::env::cliff_walking::{CliffWalking, Walk, walk};
@@ -49,26 +50,69 @@ fn on_the_edge(state: usize) -> bool {
     (25..=34).contains(&state)
 }
 
+/// A rule's settled mean over the runs and its standard error.
+#[derive(Clone, Copy)]
+struct Settled {
+    mean: f64,
+    se: f64,
+}
+
+/// The book's verdict on three rules' settled means: each where the book puts it, in its
+/// order (Expected SARSA above SARSA above Q-learning); the first claim that fails, if any.
+fn books_verdict(q: Settled, sarsa: Settled, expected: Settled) -> Result<(), String> {
+    let apart =
+        |a: Settled, b: Settled| a.mean - b.mean > 4.0 * (a.se.powi(2) + b.se.powi(2)).sqrt();
+    let near = |s: Settled, book: f64| (s.mean - book).abs() <= 4.0 * s.se + BOOK_READING;
+    let all = format!(
+        "Q-learning {:.2} (SE {:.2}), SARSA {:.2} (SE {:.2}), Expected SARSA {:.2} (SE {:.2})",
+        q.mean, q.se, sarsa.mean, sarsa.se, expected.mean, expected.se
+    );
+    let claims = [
+        (near(q, -50.0), "Q-learning settles near -50"),
+        (near(sarsa, -25.0), "SARSA settles near -25"),
+        (apart(expected, sarsa), "Expected SARSA beats SARSA"),
+        (apart(sarsa, q), "SARSA beats Q-learning"),
+    ];
+    match claims.iter().find(|(holds, _)| !holds) {
+        Some((_, claim)) => Err(format!("not so: {claim}; {all}")),
+        None => Ok(()),
+    }
+}
+
 #[test]
 fn the_rules_settle_where_the_book_says_and_walk_its_paths() {
     let (q_mean, q_se, q_walks) = settled(TdAlgorithm::QLearning);
     let (sarsa_mean, sarsa_se, sarsa_walks) = settled(TdAlgorithm::Sarsa);
     let (expected_mean, expected_se, _) = settled(TdAlgorithm::ExpectedSarsa);
-    let all = format!(
-        "Q-learning {q_mean:.2} (SE {q_se:.2}), SARSA {sarsa_mean:.2} (SE {sarsa_se:.2}), \
-         Expected SARSA {expected_mean:.2} (SE {expected_se:.2})"
-    );
-    assert!((q_mean + 50.0).abs() <= 4.0 * q_se + BOOK_READING, "{all}");
+    let q = Settled {
+        mean: q_mean,
+        se: q_se,
+    };
+    let sarsa = Settled {
+        mean: sarsa_mean,
+        se: sarsa_se,
+    };
+    let expected = Settled {
+        mean: expected_mean,
+        se: expected_se,
+    };
+    books_verdict(q, sarsa, expected).unwrap();
+
+    // The verdict can fail, and does on a wrong rule. SARSA or Expected SARSA with its target
+    // replaced by Q-learning's (the greedy value instead of the next action's, or instead of
+    // the epsilon-greedy mean) is Q-learning: its figures stand in for the wrong rule's.
+    let wrong_sarsa = books_verdict(q, q, expected).unwrap_err();
     assert!(
-        (sarsa_mean + 25.0).abs() <= 4.0 * sarsa_se + BOOK_READING,
-        "{all}"
+        wrong_sarsa.contains("SARSA settles near -25"),
+        "{wrong_sarsa}"
     );
-    let difference_se = (sarsa_se.powi(2) + expected_se.powi(2)).sqrt();
-    assert!(expected_mean - sarsa_mean > 4.0 * difference_se, "{all}");
+    let wrong_expected = books_verdict(q, sarsa, q).unwrap_err();
     assert!(
-        sarsa_mean - q_mean > 4.0 * (q_se.powi(2) + sarsa_se.powi(2)).sqrt(),
-        "{all}"
+        wrong_expected.contains("Expected SARSA beats SARSA"),
+        "{wrong_expected}"
     );
+    // And the rules swapped, Q-learning's figures for SARSA's and back.
+    assert!(books_verdict(sarsa, q, expected).is_err());
 
     // Q-learning learns the optimal path, along the edge: 13 moves, return -13.
     let optimal = q_walks

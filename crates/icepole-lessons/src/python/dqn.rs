@@ -7,7 +7,8 @@ use icepole::agents::dqn::{
     DqnConfig, EpsilonSchedule, LossKind, LossScope, Sampling, TargetNetwork, TrainSchedule,
 };
 
-use super::script::float;
+use super::script::{Tag, float};
+use crate::dqn::mirror::DqnMirror;
 
 fn py_bool(b: bool) -> &'static str {
     if b { "True" } else { "False" }
@@ -96,6 +97,39 @@ pub fn values(config: &DqnConfig, recipe: &str, seed: u64) -> Vec<(&'static str,
     ]
 }
 
+/// The line the code panel lights for `run` and the values it touched, as the page last
+/// heard from the trainer: while `training`, the update (or, before the first update, the
+/// step) with the episode, epsilon, the memory's length and the latest loss; once the run is
+/// over, the solved check with its trailing mean. No line before the first episode.
+pub fn live(run: &DqnMirror, training: bool) -> (Option<Tag>, Vec<(String, String)>) {
+    let lengths = run.lengths();
+    let Some(episode) = lengths.len().checked_sub(1) else {
+        return (None, Vec::new());
+    };
+    let at = |values: &[f64]| values.get(episode).copied().unwrap_or(f64::NAN);
+    let mut values = vec![("episode".to_string(), episode.to_string())];
+    if run.finished() {
+        let window = &lengths[lengths.len().saturating_sub(100)..];
+        let mean = window.iter().map(|&l| f64::from(l)).sum::<f64>() / window.len() as f64;
+        values.push(("mean".into(), format!("{mean:.2}")));
+        return (Some(Tag::Summary), values);
+    }
+    if !training {
+        return (None, Vec::new());
+    }
+    values.push((
+        "epsilon(episode)".into(),
+        format!("{:.3}", at(run.epsilons())),
+    ));
+    values.push(("len(memory)".into(), format!("{}", at(run.replay_fills()))));
+    let loss = at(run.losses());
+    if loss.is_nan() {
+        return (Some(Tag::Step), values);
+    }
+    values.push(("loss".into(), format!("{loss:.4}")));
+    (Some(Tag::Update), values)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -128,5 +162,47 @@ mod tests {
         assert!(lesson.contains("TRAIN_EVERY = 0"));
         assert!(lesson.contains("TARGET_NETWORK = None"));
         assert!(lesson.contains("BOOTSTRAP_ON_TRUNCATION = False"));
+    }
+
+    /// The panel follows the run: nothing lit before it trains, the step until the first
+    /// update (the lesson's recipe trains after each episode), then the update with the
+    /// numbers of the last finished episode, and the solved check once it is over.
+    #[test]
+    fn the_lit_line_follows_the_run() {
+        use crate::dqn::lesson_job::DqnLessonJob;
+        use crate::dqn::params::{DqnParam, Overrides, Recipe};
+
+        // Forty episodes: past the 500 warm-up steps, and over before it could be solved.
+        let mut short = Overrides::default();
+        short.set(DqnParam::Episodes, 40.0);
+        let mut mirror = DqnMirror::new(Recipe::Improved, &short, 5).unwrap();
+        assert_eq!(live(&mirror, true), (None, Vec::new()));
+        let mut job = DqnLessonJob::new(Recipe::Improved, &short, 5, 1).unwrap();
+        let t = core::cell::Cell::new(0.0);
+        let now = || {
+            t.set(t.get() + 1.0);
+            t.get()
+        };
+        let mut seen = Vec::new();
+        while !mirror.finished() {
+            mirror.apply(job.run_for(5.0, now)).unwrap();
+            let (tag, values) = live(&mirror, true);
+            if let Some(tag) = tag.filter(|t| seen.last() != Some(t)) {
+                seen.push(tag);
+            }
+            if tag == Some(Tag::Update) {
+                let last = mirror.episodes_done() - 1;
+                assert_eq!(values[0], ("episode".into(), last.to_string()));
+                let loss = format!("{:.4}", mirror.losses()[last]);
+                assert_eq!(values[3], ("loss".into(), loss));
+            }
+        }
+        // The improved recipe fills 500 warm-up steps before its first update.
+        assert_eq!(seen, [Tag::Step, Tag::Update, Tag::Summary]);
+        let (_, values) = live(&mirror, false);
+        let lengths = mirror.lengths();
+        assert_eq!(lengths.len(), 40);
+        let mean = lengths.iter().map(|&l| f64::from(l)).sum::<f64>() / 40.0;
+        assert_eq!(values[1], ("mean".into(), format!("{mean:.2}")));
     }
 }

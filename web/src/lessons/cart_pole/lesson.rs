@@ -20,10 +20,18 @@ use crate::lessons::props::LessonProps;
 use crate::platform::canvas::context_2d;
 use crate::platform::frame_loop::FrameLoop;
 use crate::platform::media;
+use crate::widgets::caption::captioned;
 use crate::widgets::code_panel::CodePanel;
 use crate::widgets::lesson_text::LessonText;
 use crate::widgets::play_controls::PlayControls;
 use crate::widgets::prediction::prediction_view;
+
+/// What the cart's canvas shows, for screen readers and for the caption under it.
+const SCENE_LABEL: &str =
+    "The cart on its track with the pole; dashed red lines mark ±2.4 m and a red wedge marks ±12°.";
+/// What the episodes' chart shows.
+const CHART_LABEL: &str =
+    "Bar chart of the steps each random episode lasted, with their running mean.";
 
 /// The CartPole lesson.
 #[function_component(CartPoleLesson)]
@@ -165,15 +173,17 @@ pub fn cart_pole_lesson(props: &LessonProps) -> Html {
     };
     html! {
         <article class="lesson-body cart-pole-lesson">
-            <h2>{ "CartPole" }</h2>
             if !props.settings.is_embedded() {
+                <h2>{ "CartPole" }</h2>
                 <LessonText part="cartpole/intro" />
             }
             <div class="cart-pole-stage" tabindex="0" role="group" onkeydown={on_key}
                 aria-label="CartPole. Press the left or right arrow key to push the cart.">
-                <canvas ref={scene_ref} class="cart-pole-canvas" role="img"
-                    width={cart_pole::CANVAS_WIDTH.to_string()} height={cart_pole::CANVAS_HEIGHT.to_string()}
-                    aria-label="The cart on its track with the pole; dashed red lines mark ±2.4 m and a red wedge marks ±12°." />
+                { captioned(html! {
+                    <canvas ref={scene_ref} class="cart-pole-canvas" role="img"
+                        width={cart_pole::CANVAS_WIDTH.to_string()} height={cart_pole::CANVAS_HEIGHT.to_string()}
+                        aria-label={SCENE_LABEL} />
+                }, SCENE_LABEL) }
             </div>
             <p class="cart-pole-status" aria-live="polite">{ status }</p>
             <div class="controls button-row" role="group" aria-label="Push the cart">
@@ -193,8 +203,9 @@ pub fn cart_pole_lesson(props: &LessonProps) -> Html {
             <CodePanel id="cartpole-code" template={CART_POLE} values={python_values(seed, 100)}
                 {active} live={values}
                 file_name={format!("icepole-cartpole-seed-{seed}.py")} />
-            <canvas ref={chart_ref} class="chart" width="640" height="260" role="img"
-                aria-label="Bar chart of the steps each random episode lasted, with their running mean." />
+            { captioned(html! {
+                <canvas ref={chart_ref} class="chart" width="640" height="260" role="img" aria-label={CHART_LABEL} />
+            }, CHART_LABEL) }
             <section class="widget table-size" aria-labelledby="table-size-title">
                 <h3 id="table-size-title">{ "Why not a Q-table?" }</h3>
                 <div class="field">

@@ -162,7 +162,7 @@ pub fn cliff_walking_lesson(props: &LessonProps) -> Html {
             </figure>
         }
     });
-    let embed = s.embed;
+    let embed = s.is_embedded();
     html! {
         <article class="lesson-body cliff-walking">
             if !embed {

@@ -10,7 +10,7 @@ use icepole_lessons::dqn::params::Recipe;
 use icepole_lessons::dqn::recipe_text::{describe, sentence};
 use icepole_lessons::dqn::stage::Panel;
 use icepole_lessons::jobs::request::ToWorker;
-use icepole_lessons::python::dqn::values as python_values;
+use icepole_lessons::python::dqn::{live as python_live, values as python_values};
 use icepole_lessons::python::templates::DQN;
 use yew::prelude::*;
 
@@ -37,6 +37,10 @@ fn canvas(node: &NodeRef, class: &str, width: u32, height: u32, label: &str) -> 
     };
     captioned(canvas, label)
 }
+
+/// What the cart's canvas shows, for screen readers and for the caption under it.
+const SCENE_LABEL: &str =
+    "The cart and pole: the last drawn training episode replayed, or the greedy policy acting.";
 
 /// The DQN lesson.
 #[function_component(DqnLesson)]
@@ -139,6 +143,8 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
         _ => "Resume training",
     };
     let status = st.map(|st| st.status()).unwrap_or_default();
+    let (code_line, code_values) =
+        st.map_or((None, Vec::new()), |st| python_live(&st.run, training));
     let log = st.map(|st| st.run.log().join("\n")).unwrap_or_default();
     let c = &*canvases;
     html! {
@@ -171,9 +177,11 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
             <p class="dqn-status" aria-live="polite">{ status }</p>
             <p class="note dqn-backend" id="dqn-backend">{ backend.describe() }</p>
             <div class="dqn-stage">
-                <canvas ref={c.scene.clone()} class="cart-pole-canvas" role="img"
-                    width={cart_pole::CANVAS_WIDTH.to_string()} height={cart_pole::CANVAS_HEIGHT.to_string()}
-                    aria-label="The cart and pole: the last drawn training episode replayed, or the greedy policy acting." />
+                { captioned(html! {
+                    <canvas ref={c.scene.clone()} class="cart-pole-canvas" role="img"
+                        width={cart_pole::CANVAS_WIDTH.to_string()} height={cart_pole::CANVAS_HEIGHT.to_string()}
+                        aria-label={SCENE_LABEL} />
+                }, SCENE_LABEL) }
                 { canvas(&c.q_bars, "q-bars", 320, 220, "Bars of the network's Q-values for the state shown.") }
             </div>
             { canvas(&c.network, "network", 640, 320,
@@ -189,7 +197,7 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
             <pre class="dqn-log" role="log" aria-label="Training log" tabindex="0">{ log }</pre>
             <CodePanel id="dqn-code" template={DQN}
                 values={python_values(&s.dqn.apply_to(s.recipe), s.recipe.id(), s.seed)}
-                active={None} live={Vec::new()}
+                active={code_line} live={code_values}
                 file_name={format!("icepole-dqn-{}-seed-{}.py", s.recipe.id(), s.seed)} />
             <DqnFiles stage={(*stage).clone()} on_loaded={on_loaded} />
             { seeds.view(s, window_width) }

@@ -252,7 +252,7 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
         html! { <option {value} selected={on}>{ label }</option> }
     };
     let running = *drive != Drive::Still;
-    let embed = s.embed;
+    let embed = s.is_embedded();
     html! {
         <article class="lesson-body planning">
             if !embed {

@@ -103,10 +103,21 @@ test('Step shows one update with its numbers on the grid and in words', async (t
   });
 });
 
-test('the trained table survives a reload; Reset forgets it', async (t) => {
+test('the trained table survives a reload only when kept; Reset and unkeeping forget it', async (t) => {
   await withApp(t, '?lesson=qlearning&seed=5&slippery=0&episodes=300', async ({ page }) => {
+    const stored = () => page.evaluate(() => localStorage.getItem('icepole.qlearning.v1'));
+    const savedOnce = () => page.waitForFunction(() => localStorage.getItem('icepole.qlearning.v1') !== null);
     await waitForApp(page);
+    // A shared computer: the next student does not inherit this one's table. (The run is
+    // saved as it finishes: wait for the summary, then a few frames.)
     await trainFast(page, 300);
+    await page.waitForFunction(() => /300 of 300 episodes/.test(document.getElementById('q-summary').innerText));
+    await page.evaluate(() => new Promise((done) => setTimeout(done, 200)));
+    assert.equal(await stored(), null);
+    await page.getByLabel('Keep my settings in this browser').check();
+    await page.getByRole('button', { name: 'Reset' }).click();
+    await trainFast(page, 300);
+    await savedOnce();
     const summary = await page.locator('#q-summary').innerText();
     await page.reload();
     await waitForApp(page);
@@ -117,6 +128,10 @@ test('the trained table survives a reload; Reset forgets it', async (t) => {
     await page.reload();
     await waitForApp(page);
     assert.equal(await page.locator('#q-origin').count(), 0);
+    await trainFast(page, 300);
+    await savedOnce();
+    await page.getByLabel('Keep my settings in this browser').uncheck();
+    assert.equal(await stored(), null);
   });
 });
 

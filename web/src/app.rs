@@ -8,6 +8,7 @@ pub mod lesson_bundle;
 pub mod lesson_switch;
 pub mod shortcuts;
 
+use icepole_lessons::files::saved_run;
 use icepole_lessons::settings::Settings;
 use icepole_lessons::settings::query::{self, Notice};
 use lesson_bundle::SETTINGS_EVENT;
@@ -20,18 +21,10 @@ use crate::widgets::lesson_text::LessonText;
 use crate::widgets::{nav::LessonNav, notices::Notices, settings_bar::SettingsBar, share::Share};
 use lesson_switch::LessonSwitch;
 use shortcuts::{ShortcutsHelp, use_shortcuts};
+use storage::{KEEP_KEY, keeping};
 
 /// Where the last settings are kept when the learner asked to keep them.
 const SETTINGS_KEY: &str = "icepole.settings";
-/// Set (to "1") while the learner wants their settings kept in this browser.
-const KEEP_KEY: &str = "icepole.keep-settings";
-
-/// Whether the learner asked this browser to keep their settings. Off by default: on a shared
-/// lab computer the next student starts from the URL and the lesson's defaults, not from the
-/// last student's alpha and gamma.
-fn keeping() -> bool {
-    storage::load(KEEP_KEY).as_deref() == Some("1")
-}
 
 /// The page's state: the settings, the notices, and whether the learner keeps their settings
 /// in this browser.
@@ -171,6 +164,7 @@ pub fn app() -> Html {
             } else {
                 storage::forget(KEEP_KEY);
                 storage::forget(SETTINGS_KEY);
+                storage::forget(saved_run::KEY);
             }
             state.set(PageState {
                 keep,

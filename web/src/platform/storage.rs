@@ -1,4 +1,15 @@
 //! `localStorage`, failing soft: a private window or a full quota only means nothing is kept.
+//! Nothing of a learner's is kept unless they asked ([`keeping`]).
+
+/// Set (to "1") while the learner wants their settings and trained runs kept in this browser.
+pub const KEEP_KEY: &str = "icepole.keep-settings";
+
+/// Whether the learner asked this browser to keep their settings and trained runs. Off by
+/// default: on a shared lab computer the next student starts from the URL and the lesson's
+/// defaults, not from the last student's alpha, gamma and Q-table.
+pub fn keeping() -> bool {
+    load(KEEP_KEY).as_deref() == Some("1")
+}
 
 fn storage() -> Option<web_sys::Storage> {
     web_sys::window()?.local_storage().ok()?

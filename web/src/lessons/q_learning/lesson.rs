@@ -46,12 +46,15 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
         use_memo(key, move |key| {
             let cells = map.len();
             // A stored run that cannot be read is reported and left as it is.
-            let (restored, unreadable) =
-                match storage::load(saved_run::KEY).map(|text| SavedRun::read(&text, key, cells)) {
-                    Some(Ok(run)) => (run.and_then(|run| Snapshot::restored(run, cells)), None),
-                    Some(Err(why)) => (None, Some(why)),
-                    None => (None, None),
-                };
+            let (restored, unreadable) = match storage::keeping()
+                .then(|| storage::load(saved_run::KEY))
+                .flatten()
+                .map(|text| SavedRun::read(&text, key, cells))
+            {
+                Some(Ok(run)) => (run.and_then(|run| Snapshot::restored(run, cells)), None),
+                Some(Err(why)) => (None, Some(why)),
+                None => (None, None),
+            };
             (
                 Rc::new(RefCell::new(Lab::new(map, &s, restored))),
                 unreadable,

@@ -1,7 +1,7 @@
 //! The hooks that run the Q-learning lesson's training: animated, one slice per animation
 //! frame at the chosen speed, drawing every step; fast, in a worker (or on the main thread
 //! between frames where there are none) whose reports the page draws. The run is saved when
-//! it finishes. What a frame or a report does to the run is the model's ([`Lab`]).
+//! it finishes, if the learner keeps their work. What a frame or a report does to the run is the model's ([`Lab`]).
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -19,8 +19,12 @@ use crate::platform::storage;
 use crate::platform::workers::backend;
 use crate::platform::workers::runner::{JobRunner, RunnerEvent};
 
-/// Keeps the run in `localStorage` under [`saved_run::KEY`], tagged with `key`.
+/// Keeps the run in `localStorage` under [`saved_run::KEY`], tagged with `key`, if the learner
+/// keeps their work in this browser.
 pub fn save(lab: &Lab, key: &str) {
+    if !storage::keeping() {
+        return;
+    }
     if let Some(run) = lab.saved_run(key) {
         storage::save(saved_run::KEY, &run.to_json());
     }

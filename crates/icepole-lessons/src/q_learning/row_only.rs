@@ -1,6 +1,6 @@
 //! A partially observable lake: the agent is told its row and nothing else. On the 4 x 4 map
-//! no rule "in row r, do a" reaches the goal (row 2, counting from 0, needs Right twice and
-//! then Down), so the
+//! no rule "in row r, do a" reaches the goal (the agent enters row 2, counting from 0, at its
+//! first square, and must step Right and then Down there: two actions in one row), so the
 //! same Q-learning that masters firm ice fails here: the observation, not the learner, is what
 //! is missing.
 
@@ -112,7 +112,7 @@ pub fn outcome(seed: u64) -> Result<Outcome, String> {
         because: format!(
             "Seeing its row only: {} ({last} in the last tenth). Seeing its square: {}. With \
              one action per row, no policy can cross this lake: in row 2 the agent must step \
-             Right twice and then Down, and it cannot tell those squares apart.",
+             Right and then Down, and it cannot tell those squares apart.",
             RewardsLine(&partial),
             RewardsLine(&full)
         ),

@@ -44,6 +44,18 @@ test('the Share snippet sizes its iframe to the lesson, so nothing scrolls', asy
       };
     });
     assert.ok(Math.abs(frameHeight - contentHeight) <= 2, `iframe ${frameHeight} px for ${contentHeight} px of lesson`);
+    // When the lesson grows shorter, so does the frame.
+    await page.evaluate(() => {
+      const lake = document.querySelector('iframe').contentDocument.querySelector('[data-widget="lake"], .lesson-body');
+      lake.style.display = 'none';
+    });
+    await page.waitForFunction((before) => document.querySelector('iframe').getBoundingClientRect().height < before - 100,
+      frameHeight, { timeout: 15_000 });
+    const shrunk = await page.evaluate(() => {
+      const f = document.querySelector('iframe');
+      return { frame: f.getBoundingClientRect().height, body: f.contentDocument.body.getBoundingClientRect().height };
+    });
+    assert.ok(Math.abs(shrunk.frame - Math.ceil(shrunk.body)) <= 2, `iframe ${shrunk.frame} px for ${shrunk.body} px of lesson`);
     assert.ok(base);
   });
 });
@@ -85,9 +97,45 @@ test('keyboard shortcuts press Play, Step and Reset, list themselves, and leave 
     const dialog = page.getByRole('dialog', { name: 'Keyboard shortcuts' });
     assert.ok(await dialog.isVisible());
     assert.match(await dialog.innerText(), /P\s+Play or pause/);
+    // While the list is open it holds the keyboard: S does not step the lake behind it.
+    await page.keyboard.press('s');
+    assert.match(await page.locator('#lake-status').innerText(), /^Step 0\./);
     await page.keyboard.press('Escape');
     assert.equal(await dialog.count(), 0);
+    // Turned off (WCAG 2.1.4), the single keys press nothing until turned on again.
+    await page.getByRole('button', { name: /Keyboard shortcuts/ }).click();
+    await page.getByLabel(/Single-key shortcuts on/).uncheck();
+    await page.keyboard.press('Escape');
+    await page.locator('#lake-canvas').focus();
+    await page.keyboard.press('s');
+    await page.keyboard.press('?');
+    assert.equal(await dialog.count(), 0);
+    assert.match(await page.locator('#lake-status').innerText(), /^Step 0\./);
+    await page.reload();
+    await waitForApp(page);
+    await page.keyboard.press('s');
+    assert.match(await page.locator('#lake-status').innerText(), /^Step 0\./, 'off for the tab, reloads included');
+    await page.getByRole('button', { name: /Keyboard shortcuts/ }).click();
+    await page.getByLabel(/Single-key shortcuts on/).check();
+    await page.keyboard.press('Escape');
+    await page.locator('#lake-canvas').focus();
+    await page.keyboard.press('s');
+    assert.match(await page.locator('#lake-status').innerText(), /^Step 1\./);
   });
+});
+
+test('in presenter mode every canvas of every lesson has a caption', async (t) => {
+  for (const lesson of ['mdp', 'frozenlake', 'planning', 'qlearning', 'cliffwalking', 'cartpole', 'dqn']) {
+    await withApp(t, `?lesson=${lesson}&seed=1&present=1`, async ({ page }) => {
+      await waitForApp(page);
+      const uncaptioned = await page.evaluate(() => [...document.querySelectorAll('#lesson canvas')]
+        .filter((c) => c.offsetParent !== null)
+        .filter((c) => ![...(c.closest('figure')?.querySelectorAll('figcaption') ?? [])]
+          .some((f) => f.offsetParent !== null && f.textContent.trim() !== ''))
+        .map((c) => c.id || c.className));
+      assert.deepEqual(uncaptioned, [], `${lesson}: canvases without a caption`);
+    });
+  }
 });
 
 test('presenter mode captions every canvas with what it shows; the normal page does not', async (t) => {

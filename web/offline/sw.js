@@ -4,8 +4,10 @@
 // every file the page can load, and a version made from their contents, which is also written
 // into this file below so that a new build is a new worker. Installing a version fetches all of
 // its files into a cache of its own, at once; activating it deletes the older caches. Requests
-// go to the network first and fall back to the cache, so online a page always gets one build,
-// the server's, and offline it gets one build, the cached one: never a mix.
+// go to the network first (revalidating anything the browser's HTTP cache holds) and fall back
+// to the cache, so online a page always gets one build, the server's, and offline it gets one
+// build, the cached one: never a mix. (A tab left open across a new deploy that then opens a
+// lesson of the second bundle for the first time gets the new bundle beside its old page.)
 const VERSION = '__ICEPOLE_VERSION__';
 const CACHE = `icepole-${VERSION}`;
 
@@ -33,7 +35,11 @@ self.addEventListener('fetch', (event) => {
   if (request.method !== 'GET' || new URL(request.url).origin !== self.location.origin) return;
   event.respondWith((async () => {
     try {
-      return await fetch(request);
+      // Online, every file is checked with the server (a 304 when unchanged), so the browser's
+      // HTTP cache cannot pair a file of the last build with the page of this one (the second
+      // bundle's names carry no content hash). A navigation cannot take options; the page is
+      // fetched as it is.
+      return await (request.mode === 'navigate' ? fetch(request) : fetch(request, { cache: 'no-cache' }));
     } catch (offline) {
       const cache = await caches.open(CACHE);
       // A lesson's address carries its settings in the query; the page is index.html.

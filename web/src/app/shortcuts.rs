@@ -2,7 +2,9 @@
 //! them. They press the lesson's own buttons (marked `data-shortcut` by the play controls), so
 //! they work in every lesson, the second bundle's too, and do nothing a button would not do.
 //! A key typed into a field, or pressed with Ctrl, Alt or Meta, is left alone, so text entry
-//! and screen readers' own keys keep working.
+//! and screen readers' own keys keep working; the overlay can turn the single keys off for the
+//! tab (WCAG 2.1.4: speech input and some screen readers type letters that must not press
+//! buttons), and while it is open only `?` and Escape act.
 
 use wasm_bindgen::JsCast;
 use wasm_bindgen::closure::Closure;
@@ -19,6 +21,36 @@ pub const SHORTCUTS: [(&str, &str, &str); 3] = [
     ("S", "One step", "step"),
     ("R", "Reset the run to its seed", "reset"),
 ];
+
+/// Set in the tab's `sessionStorage` while the single-key shortcuts are off.
+const OFF_KEY: &str = "icepole.shortcuts-off";
+
+fn session() -> Option<web_sys::Storage> {
+    web_sys::window()?.session_storage().ok()?
+}
+
+/// Whether the learner turned the single-key shortcuts off in this tab.
+fn turned_off() -> bool {
+    session().is_some_and(|s| s.get_item(OFF_KEY).ok().flatten().is_some())
+}
+
+fn turn_off(off: bool) {
+    if let Some(s) = session() {
+        let _ = if off {
+            s.set_item(OFF_KEY, "1")
+        } else {
+            s.remove_item(OFF_KEY)
+        };
+    }
+}
+
+/// Whether the overlay is open: then it holds the keyboard.
+fn overlay_open() -> bool {
+    web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.query_selector(".shortcuts").ok().flatten())
+        .is_some()
+}
 
 /// Whether a key press belongs to a text field (or is a chord for the browser or a screen
 /// reader) rather than to the page.
@@ -53,17 +85,18 @@ fn press(which: &str) -> bool {
 pub fn use_shortcuts(on_help: Callback<()>) {
     use_effect_with((), move |_| {
         let listener = Closure::<dyn Fn(KeyboardEvent)>::new(move |event: KeyboardEvent| {
-            if belongs_elsewhere(&event) {
+            if belongs_elsewhere(&event) || turned_off() {
                 return;
             }
             let handled = match event.key().as_str() {
-                "p" | "P" => press("toggle"),
-                "s" | "S" => press("step"),
-                "r" | "R" => press("reset"),
                 "?" => {
                     on_help.emit(());
                     true
                 }
+                _ if overlay_open() => false,
+                "p" | "P" => press("toggle"),
+                "s" | "S" => press("step"),
+                "r" | "R" => press("reset"),
                 _ => false,
             };
             if handled {
@@ -115,6 +148,17 @@ pub fn shortcuts_help(props: &ShortcutsHelpProps) -> Html {
             }
         });
     }
+    let on = use_state(|| !turned_off());
+    let on_switch = {
+        let on = on.clone();
+        Callback::from(move |e: Event| {
+            let checked = e
+                .target_unchecked_into::<web_sys::HtmlInputElement>()
+                .checked();
+            turn_off(!checked);
+            on.set(checked);
+        })
+    };
     let rows = SHORTCUTS.iter().map(|(key, what, _)| {
         html! { <div><dt><kbd>{ *key }</kbd></dt><dd>{ *what }</dd></div> }
     });
@@ -126,6 +170,11 @@ pub fn shortcuts_help(props: &ShortcutsHelpProps) -> Html {
                 <div><dt><kbd>{ "?" }</kbd></dt><dd>{ "Show or hide this list" }</dd></div>
             </dl>
             <p class="note">{ "They do nothing while you type in a field." }</p>
+            <p class="shortcuts-switch">
+                <input id="shortcuts-on" type="checkbox" checked={*on} onchange={on_switch} />
+                <label for="shortcuts-on">{ "Single-key shortcuts on. Off, only the buttons act until \
+                    this tab closes; the Keyboard shortcuts button brings this list back." }</label>
+            </p>
             <button type="button" ref={node} onclick={close}>{ "Close" }</button>
         </div>
     }

@@ -277,3 +277,44 @@ test('DQN: predict how many seeds the lesson\'s recipe solves; the seeds answer'
     assert.ok(answer.includes(`“${quarter}”`), answer);
   });
 });
+
+/** The command line's random episode on the firm 4x4 lake: its step count and how it ended. */
+function cliWalk(seed) {
+  const cli = [process.env.ICEPOLE_CLI, 'target/release/icepole', 'target/debug/icepole']
+    .filter(Boolean).map((p) => path.resolve(repoRoot, p)).find((p) => existsSync(p));
+  assert.ok(cli, 'no icepole command line: run `cargo build -p icepole-cli` (or set ICEPOLE_CLI)');
+  const last = execFileSync(cli, ['frozenlake', 'render', '--seed', String(seed)], { encoding: 'utf8' })
+    .trim().split('\n').at(-1);
+  const [, steps, ending] = last.match(/after (\d+) steps: (.*)\.$/);
+  return { steps: Number(steps), ending };
+}
+
+test('labels against rewards: every square labelled for supervised learning, only zeros from a walk', async (t) => {
+  await withApp(t, '?lesson=mdp&seed=3', async ({ page }) => {
+    await waitForApp(page);
+    const arrows = await page.locator('#labels-supervised td').allInnerTexts();
+    // Sixteen squares; the four holes and the goal choose nothing, the other eleven have a move.
+    assert.equal(arrows.length, 16);
+    assert.equal(arrows.filter((a) => /[←↓→↑]/.test(a)).length, 11);
+    await page.getByRole('button', { name: 'Walk at random' }).click();
+    const summary = page.locator('#labels-summary');
+    const cli = cliWalk(3);
+    assert.match(await summary.innerText(), new RegExp(`^Seed 3: ${cli.steps} moves?`));
+    const steps = (await page.locator('#labels-steps').innerText()).split('; ');
+    assert.equal(steps.length, cli.steps);
+    if (cli.ending !== 'reached the goal') assert.ok(steps.every((s) => / r=0 /.test(s)), steps.join('; '));
+    // Walking until the goal: the last step alone pays 1, and the seed it names is the first
+    // from the next one on whose walk the command line also sees reach the goal.
+    await page.getByRole('button', { name: 'Walk until one reaches the goal' }).click();
+    const text = await summary.innerText();
+    const [, tries, from] = text.match(/on walk (\d+) from seed (\d+)/).map(Number);
+    assert.equal(from, 4);
+    const seed = from + tries - 1;
+    assert.equal(cliWalk(seed).ending, 'reached the goal');
+    for (let s = from; s < seed; s += 1) assert.notEqual(cliWalk(s).ending, 'reached the goal', `seed ${s}`);
+    const goalSteps = (await page.locator('#labels-steps').innerText()).split('; ');
+    assert.match(goalSteps.at(-1), / r=1 s'=15$/);
+    assert.ok(goalSteps.slice(0, -1).every((s) => / r=0 /.test(s)));
+    assert.deepEqual(await seriousAxeViolations(page), []);
+  });
+});

@@ -17,6 +17,7 @@ use icepole_lessons::python::{Tag, templates::MDP};
 use yew::prelude::*;
 
 use super::diagram::MdpDiagram;
+use super::labels_view::LabelsWidget;
 use crate::lessons::props::LessonProps;
 use crate::platform::frame_loop::FrameLoop;
 use crate::widgets::code_panel::CodePanel;
@@ -142,6 +143,7 @@ pub fn mdp_lesson(props: &LessonProps) -> Html {
             if !embed {
                 <h2>{ "Agent and environment: an MDP" }</h2>
                 <LessonText part="mdp/supervised" />
+                <LabelsWidget seed={s.seed} />
                 <LessonText part="mdp/intro" />
             }
             if s.shows("diagram") {

@@ -11,6 +11,7 @@ use crate::app::lesson_bundle::SETTINGS_EVENT;
 use crate::lessons::cart_pole::CartPoleLesson;
 use crate::lessons::cliff_walking::CliffWalkingLesson;
 use crate::lessons::dqn::DqnLesson;
+use crate::lessons::frozen_lake::FrozenLakeLesson;
 use crate::lessons::planning::PlanningLesson;
 use crate::lessons::props::LessonProps;
 use crate::lessons::q_learning::QLearningLesson;
@@ -79,6 +80,7 @@ pub fn bundle_app(props: &BundleAppProps) -> Html {
         on_notice,
     };
     let lesson = match settings.lesson {
+        Lesson::FrozenLake => html! { <FrozenLakeLesson ..props /> },
         Lesson::QLearning => html! { <QLearningLesson ..props /> },
         Lesson::Planning => html! { <PlanningLesson ..props /> },
         Lesson::CliffWalking => html! { <CliffWalkingLesson ..props /> },

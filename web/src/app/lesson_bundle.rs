@@ -1,6 +1,6 @@
-//! The lessons that come in the second bundle (all but the MDP and FrozenLake: see
-//! `Lesson::loads_on_demand`). The first lesson's download is capped at 300 KB, so the page
-//! starts with the shell and the opening lessons, and fetches the second bundle (its own small
+//! The lessons that come in the second bundle (all but the MDP lesson, which opens the
+//! course: see `Lesson::loads_on_demand`). The first lesson's download is capped at 300 KB, so the page
+//! starts with the shell and the opening lesson, and fetches the second bundle (its own small
 //! Yew app, `icepole-more`) when one of its lessons is first opened, then mounts it here.
 //!
 //! The two apps share the address bar: this side hands the settings to the bundle as a query

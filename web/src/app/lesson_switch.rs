@@ -5,7 +5,6 @@ use icepole_lessons::settings::Lesson;
 use yew::prelude::*;
 
 use super::lesson_bundle::BundledLesson;
-use crate::lessons::frozen_lake::FrozenLakeLesson;
 use crate::lessons::mdp::MdpLesson;
 use crate::lessons::props::LessonProps;
 
@@ -14,9 +13,9 @@ use crate::lessons::props::LessonProps;
 pub fn lesson_switch(props: &LessonProps) -> Html {
     match props.settings.lesson {
         Lesson::Mdp => html! { <MdpLesson ..props.clone() /> },
-        Lesson::FrozenLake => html! { <FrozenLakeLesson ..props.clone() /> },
         // The second bundle's lessons: loaded when first opened.
-        Lesson::QLearning
+        Lesson::FrozenLake
+        | Lesson::QLearning
         | Lesson::Planning
         | Lesson::CliffWalking
         | Lesson::CartPole

@@ -1,7 +1,6 @@
-//! The second bundle, `icepole-more`: the lessons after the two that open the course (all but
-//! the MDP and FrozenLake), loaded by the shell when one of them is first opened and mounted
-//! where it says; and
-//! the training workers' code, which runs this same wasm (`web/worker-start.js`), so that it
+//! The second bundle, `icepole-more`: the lessons after the MDP lesson that opens the course,
+//! loaded by the shell when one of them is first opened and mounted where it says; and the
+//! training workers' code, which runs this same wasm (`web/worker-start.js`), so that it
 //! is downloaded once and never with the first lesson.
 
 #[cfg(target_arch = "wasm32")]

@@ -71,9 +71,9 @@ impl Lesson {
     }
 
     /// Whether the lesson's code comes in the second bundle, loaded when the lesson is first
-    /// opened: the first lesson's download holds only the lessons that open the course.
+    /// opened: the first lesson's download holds only the lesson that opens the course.
     pub fn loads_on_demand(self) -> bool {
-        !matches!(self, Lesson::Mdp | Lesson::FrozenLake)
+        self != Lesson::Mdp
     }
 
     /// The lesson named by `id`, if any.

@@ -7,8 +7,8 @@ use icepole_lessons::python::frozen_lake::make_env;
 use yew::prelude::*;
 
 /// The panel for `calls` on `map`, in old gym's form if `old`; `on_old` switches the form.
-/// (A plain function, not a component: the lesson keeps the switch, and the first bundle is
-/// spared another component's lifecycle code.)
+/// (A plain function, not a component: the lesson keeps the switch, and the bundle is spared
+/// another component's lifecycle code.)
 pub fn gym_panel(
     calls: &GymLog,
     map: &Map,

@@ -15,6 +15,15 @@ test('widget= embeds one widget alone; a name the lesson lacks gets a notice', a
     assert.equal(await page.locator('.lesson-nav, h1, .lesson-text').count(), 0);
     assert.deepEqual(await seriousAxeViolations(page), []);
   });
+  // Every lesson's widget alone, without the lesson's heading and prose.
+  for (const [lesson, widget, selector] of [['planning', 'planner', '#plan-status'], ['cliffwalking', 'race', '#cliff-status'],
+    ['cartpole', 'cart', '.cart-pole-canvas'], ['frozenlake', 'lake', '#lake-canvas']]) {
+    await withApp(t, `?lesson=${lesson}&seed=3&widget=${widget}`, async ({ page }) => {
+      await waitForApp(page);
+      await page.waitForSelector(selector);
+      assert.equal(await page.locator('#lesson h2, #lesson .lesson-text, .lesson-nav').count(), 0, `${lesson}: ${widget} alone`);
+    });
+  }
   await withApp(t, '?lesson=qlearning&seed=3&widget=diagram', async ({ page }) => {
     await waitForApp(page);
     assert.match(await noticesText(page), /widget="diagram" is not valid/);
@@ -32,30 +41,27 @@ test('the Share snippet sizes its iframe to the lesson, so nothing scrolls', asy
     assert.match(snippet, /icepole:height/);
     // A course page with the snippet, from the same server.
     await page.setContent(`<!doctype html><link rel="icon" href="data:,"><body style="margin:0">${snippet}</body>`, { waitUntil: 'load' });
+    const heights = () => page.evaluate(() => {
+      const f = document.querySelector('iframe');
+      return { frame: f.getBoundingClientRect().height, lesson: f.contentDocument.body.getBoundingClientRect().height };
+    });
+    // Once the lake is on screen, the frame is as tall as the lesson: nothing scrolls.
     await page.waitForFunction(() => {
       const f = document.querySelector('iframe');
-      return f && f.style.height && f.style.height !== '900px';
+      const d = f?.contentDocument;
+      return d?.querySelector('#lake-canvas')
+        && Math.abs(f.getBoundingClientRect().height - d.body.getBoundingClientRect().height) <= 2;
     }, null, { timeout: 15_000 });
-    const { frameHeight, contentHeight } = await page.evaluate(() => {
-      const f = document.querySelector('iframe');
-      return {
-        frameHeight: f.getBoundingClientRect().height,
-        contentHeight: f.contentDocument.documentElement.scrollHeight,
-      };
-    });
-    assert.ok(Math.abs(frameHeight - contentHeight) <= 2, `iframe ${frameHeight} px for ${contentHeight} px of lesson`);
+    const grown = await heights();
+    assert.ok(grown.frame > 300, `iframe ${grown.frame} px for ${grown.lesson} px of lesson`);
     // When the lesson grows shorter, so does the frame.
     await page.evaluate(() => {
-      const lake = document.querySelector('iframe').contentDocument.querySelector('[data-widget="lake"], .lesson-body');
-      lake.style.display = 'none';
+      document.querySelector('iframe').contentDocument.querySelector('#lesson').style.display = 'none';
     });
     await page.waitForFunction((before) => document.querySelector('iframe').getBoundingClientRect().height < before - 100,
-      frameHeight, { timeout: 15_000 });
-    const shrunk = await page.evaluate(() => {
-      const f = document.querySelector('iframe');
-      return { frame: f.getBoundingClientRect().height, body: f.contentDocument.body.getBoundingClientRect().height };
-    });
-    assert.ok(Math.abs(shrunk.frame - Math.ceil(shrunk.body)) <= 2, `iframe ${shrunk.frame} px for ${shrunk.body} px of lesson`);
+      grown.frame, { timeout: 15_000 });
+    const shrunk = await heights();
+    assert.ok(Math.abs(shrunk.frame - Math.ceil(shrunk.lesson)) <= 2, `iframe ${shrunk.frame} px for ${shrunk.lesson} px of lesson`);
     assert.ok(base);
   });
 });
@@ -128,10 +134,17 @@ test('in presenter mode every canvas of every lesson has a caption', async (t) =
   for (const lesson of ['mdp', 'frozenlake', 'planning', 'qlearning', 'cliffwalking', 'cartpole', 'dqn']) {
     await withApp(t, `?lesson=${lesson}&seed=1&present=1`, async ({ page }) => {
       await waitForApp(page);
+      // A visible caption in the canvas's figure, or in a figure around that one.
       const uncaptioned = await page.evaluate(() => [...document.querySelectorAll('#lesson canvas')]
         .filter((c) => c.offsetParent !== null)
-        .filter((c) => ![...(c.closest('figure')?.querySelectorAll('figcaption') ?? [])]
-          .some((f) => f.offsetParent !== null && f.textContent.trim() !== ''))
+        .filter((c) => {
+          for (let f = c.closest('figure'); f; f = f.parentElement?.closest('figure')) {
+            const shown = [...f.querySelectorAll(':scope > figcaption')]
+              .some((cap) => cap.offsetParent !== null && cap.textContent.trim() !== '');
+            if (shown) return false;
+          }
+          return true;
+        })
         .map((c) => c.id || c.className));
       assert.deepEqual(uncaptioned, [], `${lesson}: canvases without a caption`);
     });

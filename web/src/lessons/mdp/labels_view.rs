@@ -58,7 +58,7 @@ pub fn labels_widget(props: &LabelsProps) -> Html {
         })
     };
     let supervised = lake_table(
-        "What supervised learning would need: the right move in every square",
+        "Supervised learning would need: the right move in every square",
         "labels-supervised",
         |s| labels[s].map(arrow).unwrap_or_default().to_string(),
     );
@@ -70,7 +70,7 @@ pub fn labels_widget(props: &LabelsProps) -> Html {
         })
     };
     let given = lake_table(
-        "What the lake gives: where the walk went, and no right move anywhere",
+        "The lake gives: the squares a walk visited (× times), no right move",
         "labels-given",
         |s| match visits(s) {
             0 => String::new(),
@@ -110,7 +110,9 @@ pub fn labels_widget(props: &LabelsProps) -> Html {
             <p id="labels-summary" role="status">{ summary.unwrap_or_else(|| {
                 "Press Walk: the steps the agent gets are its own, state, action, reward.".into()
             }) }</p>
-            if let Some(steps) = steps { <p class="labels-steps" id="labels-steps">{ steps }</p> }
+            if let Some(steps) = steps {
+                <p class="labels-steps" id="labels-steps" tabindex="0" aria-label="The walk's steps">{ steps }</p>
+            }
         </div>
     }
 }

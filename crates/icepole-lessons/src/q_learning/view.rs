@@ -207,7 +207,20 @@ pub fn cell_name(state: usize, cols: usize) -> String {
 /// that cell is, and why the bootstrap term is what it is.
 pub fn describe_update(u: &QUpdate, map: &Map) -> String {
     let cols = map.cols();
-    let action = Direction::try_from(u.action).map_or("?", Direction::name);
+    let chosen = Direction::try_from(u.action).ok();
+    let action = chosen.map_or("?", Direction::name);
+    // On slippery ice the move may go sideways: say so, and where the chosen move led.
+    let intended = chosen.map(|d| {
+        let (r, c) = d.apply(u.state / cols, u.state % cols, map.rows(), cols);
+        r * cols + c
+    });
+    let slipped = match intended {
+        Some(i) if i != u.next_state => format!(
+            " The ice slipped: {action} would have led to {}.",
+            cell_name(i, cols)
+        ),
+        _ => String::new(),
+    };
     let landed = match map.tiles().get(u.next_state) {
         Some(Tile::Hole) => " It fell into a hole: the episode is over.",
         Some(Tile::Goal) => " It reached the goal: reward 1, and the episode is over.",
@@ -220,7 +233,7 @@ pub fn describe_update(u: &QUpdate, map: &Map) -> String {
         ""
     };
     format!(
-        "Episode {}, step {}: in {} the agent chose {action} and landed on {}.{landed}{bootstrap}",
+        "Episode {}, step {}: in {} the agent chose {action} and landed on {}.{slipped}{landed}{bootstrap}",
         u.episode + 1,
         u.t + 1,
         cell_name(u.state, cols),
@@ -339,5 +352,17 @@ mod tests {
             "{text}"
         );
         assert!(text.contains("max next Q is 0"), "{text}");
+        assert!(
+            !text.contains("slipped"),
+            "Down from 1 does lead to 5: {text}"
+        );
+        // Right from 1 (row 1, column 2) leads to 2; landing on 5 is a slip.
+        let slip = describe_update(&QUpdate { action: 2, ..u }, &Map::four_by_four());
+        assert!(
+            slip.contains(
+                "landed on row 2, column 2. The ice slipped: Right would have led to row 1, column 3. It fell"
+            ),
+            "{slip}"
+        );
     }
 }

@@ -155,9 +155,22 @@ async fn the_mdp_lesson_mounts_from_a_url_with_its_diagram_and_values() {
     root.remove();
 }
 
+/// Mounts the second bundle's app, whose lessons the shell loads on demand, with `query`.
+async fn mount_bundled(query: &str) -> web_sys::Element {
+    let root = document().create_element("div").unwrap();
+    document().body().unwrap().append_child(&root).unwrap();
+    let props = icepole_web::bundle::BundleAppProps {
+        query: query.to_string().into(),
+    };
+    yew::Renderer::<icepole_web::bundle::BundleApp>::with_root_and_props(root.clone(), props)
+        .render();
+    yew::platform::time::sleep(Duration::from_millis(80)).await;
+    root
+}
+
 #[wasm_bindgen_test]
 async fn the_frozenlake_lesson_draws_the_8x8_map_from_the_url() {
-    let root = mount("?lesson=frozenlake&seed=3&map=8x8&slippery=0").await;
+    let root = mount_bundled("?lesson=frozenlake&seed=3&map=8x8&slippery=0").await;
     let c: HtmlCanvasElement = root
         .query_selector("#lake-canvas")
         .unwrap()

@@ -122,8 +122,11 @@ test('downloads are Blob URLs; imports past the limit and damaged stored runs ar
     await input.setInputFiles({ name: 'huge.json', mimeType: 'application/json', buffer: Buffer.alloc(2 * 1024 * 1024, 32) });
     await page.waitForFunction(() => /Nothing was imported/.test(document.getElementById('q-import-message').textContent));
     assert.match(await page.locator('#q-import-message').innerText(), /at most 1\.0 MB/);
-    // A damaged stored run: reported, left in place.
-    await page.evaluate(() => localStorage.setItem('icepole.qlearning.v1', '{"key": broken'));
+    // A damaged stored run, in a browser that keeps the learner's work: reported, left in place.
+    await page.evaluate(() => {
+      localStorage.setItem('icepole.keep-settings', '1');
+      localStorage.setItem('icepole.qlearning.v1', '{"key": broken');
+    });
     await page.reload();
     await waitForApp(page);
     assert.match(await page.locator('#q-unreadable').innerText(), /could not be read/);

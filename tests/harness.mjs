@@ -4,7 +4,8 @@
 import { after } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdir } from 'node:fs/promises';
-import { existsSync } from 'node:fs';
+import { existsSync, statSync } from 'node:fs';
+import { execFileSync } from 'node:child_process';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
@@ -12,6 +13,21 @@ import { chromiumArgs, serveDist } from './static-server.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 export const repoRoot = path.resolve(here, '..');
+/**
+ * The `icepole` command line the tests compare the page with: ICEPOLE_CLI if set, else the
+ * newest of target/release and target/debug (`cargo test` builds the debug one), else a debug
+ * build made now.
+ */
+export function icepoleCli() {
+  if (process.env.ICEPOLE_CLI) return path.resolve(repoRoot, process.env.ICEPOLE_CLI);
+  const built = ['release', 'debug']
+    .map((profile) => path.join(repoRoot, 'target', profile, 'icepole'))
+    .filter((bin) => existsSync(bin))
+    .sort((a, b) => statSync(b).mtimeMs - statSync(a).mtimeMs);
+  if (built.length > 0) return built[0];
+  execFileSync('cargo', ['build', '-p', 'icepole-cli'], { cwd: repoRoot, stdio: 'inherit' });
+  return path.join(repoRoot, 'target', 'debug', 'icepole');
+}
 export const distDir = process.env.ICEPOLE_DIST ?? path.join(repoRoot, 'dist');
 export const screenshotDir = path.join(here, 'screenshots');
 /** The app is served below this sub-path, to prove its asset URLs are relative. */

@@ -8,7 +8,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, repoRoot } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, repoRoot, icepoleCli } from '../harness.mjs';
 
 // Start the server and the browser at the top level, so their `after` hooks close them when
 // the whole file is done rather than after the first test.
@@ -84,9 +84,7 @@ function kindOf(states, reachesGoal) {
 
 /** The command line's runs, one JSON object each, for `runs` seeds from `seed` (built by `cargo test`). */
 function cliRuns(algo, { seed, runs, epsilon = 0.1, slippery = false, episodes = 500 }) {
-  const cli = [process.env.ICEPOLE_CLI, 'target/release/icepole', 'target/debug/icepole']
-    .filter(Boolean).map((p) => path.resolve(repoRoot, p)).find((p) => existsSync(p));
-  assert.ok(cli, 'no icepole command line: run `cargo build -p icepole-cli` (or set ICEPOLE_CLI)');
+  const cli = icepoleCli();
   const args = ['cliffwalking', 'td', '--algo', algo, '--seed', String(seed), '--runs', String(runs),
     '--epsilon', String(epsilon), '--episodes', String(episodes), '--json', ...(slippery ? ['--slippery'] : [])];
   return execFileSync(cli, args, { encoding: 'utf8' }).trim().split('\n').map((line) => JSON.parse(line));

@@ -4,18 +4,14 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { existsSync } from 'node:fs';
-import path from 'node:path';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, repoRoot } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, icepoleCli } from '../harness.mjs';
 
 await appBaseUrl();
 await browser();
 
 /** The command line's run of the lesson's Q-learning, as JSON (built by `cargo test`). */
 function cliRun(seed, slippery) {
-  const cli = [process.env.ICEPOLE_CLI, 'target/release/icepole', 'target/debug/icepole']
-    .filter(Boolean).map((p) => path.resolve(repoRoot, p)).find((p) => existsSync(p));
-  assert.ok(cli, 'no icepole command line: run `cargo build -p icepole-cli` (or set ICEPOLE_CLI)');
+  const cli = icepoleCli();
   const args = ['frozenlake', 'qlearn', '--seed', String(seed), ...(slippery ? ['--slippery'] : [])];
   const line = execFileSync(cli, args, { encoding: 'utf8' }).trim().split('\n').at(-1);
   const json = JSON.parse(execFileSync(cli, [...args, '--json'], { encoding: 'utf8' }).trim());
@@ -280,9 +276,7 @@ test('DQN: predict how many seeds the lesson\'s recipe solves; the seeds answer'
 
 /** The command line's random episode on the firm 4x4 lake: its step count and how it ended. */
 function cliWalk(seed) {
-  const cli = [process.env.ICEPOLE_CLI, 'target/release/icepole', 'target/debug/icepole']
-    .filter(Boolean).map((p) => path.resolve(repoRoot, p)).find((p) => existsSync(p));
-  assert.ok(cli, 'no icepole command line: run `cargo build -p icepole-cli` (or set ICEPOLE_CLI)');
+  const cli = icepoleCli();
   const last = execFileSync(cli, ['frozenlake', 'render', '--seed', String(seed)], { encoding: 'utf8' })
     .trim().split('\n').at(-1);
   const [, steps, ending] = last.match(/after (\d+) steps: (.*)\.$/);

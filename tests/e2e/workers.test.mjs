@@ -9,27 +9,14 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
-import { existsSync, statSync } from 'node:fs';
-import path from 'node:path';
-import { withApp, waitForApp, appBaseUrl, browser, repoRoot, speedTarget, seriousAxeViolations } from '../harness.mjs';
+import { withApp, waitForApp, appBaseUrl, browser, speedTarget, seriousAxeViolations, icepoleCli } from '../harness.mjs';
 
 await appBaseUrl();
 await browser();
 
-/** The `icepole` binary cargo built (release preferred, the newer of the two), else a debug build made now. */
-function icepole() {
-  const built = ['release', 'debug']
-    .map((profile) => path.join(repoRoot, 'target', profile, 'icepole'))
-    .filter((bin) => existsSync(bin))
-    .sort((a, b) => statSync(b).mtimeMs - statSync(a).mtimeMs);
-  if (built.length > 0) return built[0];
-  execFileSync('cargo', ['build', '-p', 'icepole-cli'], { cwd: repoRoot, stdio: 'inherit' });
-  return path.join(repoRoot, 'target', 'debug', 'icepole');
-}
-
 /** The command line's runs: `recipe:seed` -> `solved_after:episodes_run:env_steps`, as the page writes them. */
 function cliRuns(recipe, seed, runs) {
-  const out = execFileSync(icepole(), ['cartpole', 'dqn', '--recipe', recipe, '--seed', String(seed), '--runs', String(runs), '--json'], { encoding: 'utf8' });
+  const out = execFileSync(icepoleCli(), ['cartpole', 'dqn', '--recipe', recipe, '--seed', String(seed), '--runs', String(runs), '--json'], { encoding: 'utf8' });
   return new Map(out.trim().split('\n').map((line) => {
     const r = JSON.parse(line);
     return [`${recipe}:${r.seed}`, `${r.solved_after ?? 'none'}:${r.episodes_run}:${r.env_steps}`];

@@ -11,6 +11,8 @@ use wasm_bindgen::closure::Closure;
 use web_sys::{HtmlElement, KeyboardEvent};
 use yew::prelude::*;
 
+use crate::platform::storage;
+
 /// The shortcuts, as the overlay lists them: key, what it does, the button it presses.
 pub const SHORTCUTS: [(&str, &str, &str); 3] = [
     (
@@ -25,23 +27,9 @@ pub const SHORTCUTS: [(&str, &str, &str); 3] = [
 /// Set in the tab's `sessionStorage` while the single-key shortcuts are off.
 const OFF_KEY: &str = "icepole.shortcuts-off";
 
-fn session() -> Option<web_sys::Storage> {
-    web_sys::window()?.session_storage().ok()?
-}
-
 /// Whether the learner turned the single-key shortcuts off in this tab.
 fn turned_off() -> bool {
-    session().is_some_and(|s| s.get_item(OFF_KEY).ok().flatten().is_some())
-}
-
-fn turn_off(off: bool) {
-    if let Some(s) = session() {
-        let _ = if off {
-            s.set_item(OFF_KEY, "1")
-        } else {
-            s.remove_item(OFF_KEY)
-        };
-    }
+    storage::session_flag(OFF_KEY)
 }
 
 /// Whether the overlay is open: then it holds the keyboard.
@@ -155,7 +143,7 @@ pub fn shortcuts_help(props: &ShortcutsHelpProps) -> Html {
             let checked = e
                 .target_unchecked_into::<web_sys::HtmlInputElement>()
                 .checked();
-            turn_off(!checked);
+            storage::set_session_flag(OFF_KEY, !checked);
             on.set(checked);
         })
     };

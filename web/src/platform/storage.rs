@@ -31,3 +31,23 @@ pub fn forget(key: &str) {
         let _ = s.remove_item(key);
     }
 }
+
+fn session() -> Option<web_sys::Storage> {
+    web_sys::window()?.session_storage().ok()?
+}
+
+/// Whether `key` is set in the tab's `sessionStorage`, which lasts until the tab closes.
+pub fn session_flag(key: &str) -> bool {
+    session().is_some_and(|s| s.get_item(key).ok().flatten().is_some())
+}
+
+/// Sets (to "1") or clears `key` in the tab's `sessionStorage`.
+pub fn set_session_flag(key: &str, on: bool) {
+    if let Some(s) = session() {
+        let _ = if on {
+            s.set_item(key, "1")
+        } else {
+            s.remove_item(key)
+        };
+    }
+}

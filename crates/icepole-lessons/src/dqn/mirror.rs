@@ -128,6 +128,11 @@ impl DqnMirror {
         self.config.solve_mean
     }
 
+    /// How many of the last episodes the solved check averages (100).
+    pub fn solve_window(&self) -> usize {
+        self.config.solve_window
+    }
+
     /// Each finished episode's length.
     pub fn lengths(&self) -> &[u32] {
         &self.lengths

@@ -20,6 +20,15 @@ pub enum Problem {
 }
 
 impl Problem {
+    /// Gymnasium's 4 x 4 lake, slippery or not: the tests' usual problem.
+    #[cfg(test)]
+    pub(crate) fn four_by_four(slippery: bool) -> Problem {
+        Problem::Lake {
+            map: Map::four_by_four(),
+            slippery,
+        }
+    }
+
     /// The transition table.
     pub fn mdp(&self) -> Mdp {
         match self {

@@ -283,23 +283,16 @@ mod tests {
 
     use super::*;
 
-    fn lake(slippery: bool) -> Problem {
-        Problem::Lake {
-            map: Map::four_by_four(),
-            slippery,
-        }
-    }
-
     #[test]
     fn value_iteration_steps_to_the_cores_solution() {
-        let mut s = Session::new(lake(true), PlanMethod::Value, 0.95);
+        let mut s = Session::new(Problem::four_by_four(true), PlanMethod::Value, 0.95);
         assert_eq!((s.sweeps(), s.policy()), (0, None));
         assert!(s.step());
         assert_eq!(s.deltas()[0].sweep, 1);
         s.run(|| true);
         assert_eq!(*s.outcome(), Outcome::Converged);
         assert!(!s.step(), "nothing after the end");
-        let reference = discounted(&lake(true).mdp(), 0.95).unwrap();
+        let reference = discounted(&Problem::four_by_four(true).mdp(), 0.95).unwrap();
         assert_eq!(s.values(), reference.values);
         assert_eq!(s.sweeps(), reference.sweeps);
         // The greedy policy settles long before the values do.
@@ -308,7 +301,7 @@ mod tests {
 
     #[test]
     fn policy_iteration_improves_until_stable_and_agrees_with_value_iteration() {
-        let mut s = Session::new(lake(false), PlanMethod::Policy, 0.9);
+        let mut s = Session::new(Problem::four_by_four(false), PlanMethod::Policy, 0.9);
         assert_eq!(s.policy(), Some(vec![0; 16]), "always Left to begin with");
         s.run(|| true);
         assert_eq!(*s.outcome(), Outcome::Stable);
@@ -316,7 +309,7 @@ mod tests {
         assert!(last.changed.is_empty());
         let change = s.last_change().unwrap();
         assert!(change.number < last.number && change.after_sweep < last.after_sweep);
-        let reference = discounted(&lake(false).mdp(), 0.9).unwrap();
+        let reference = discounted(&Problem::four_by_four(false).mdp(), 0.9).unwrap();
         for (v, r) in s.values().iter().zip(&reference.values) {
             assert!((v - r).abs() < 1e-9, "{v} vs {r}");
         }
@@ -329,7 +322,7 @@ mod tests {
             panic!("{:?}", s.outcome())
         };
         assert!(why.contains("gamma = 1"), "{why}");
-        let mut s = Session::new(lake(false), PlanMethod::Value, 1.0);
+        let mut s = Session::new(Problem::four_by_four(false), PlanMethod::Value, 1.0);
         s.run(|| true);
         assert_eq!(*s.outcome(), Outcome::Converged);
         assert_eq!(

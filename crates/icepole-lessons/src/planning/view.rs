@@ -174,20 +174,12 @@ impl PlanningView {
 
 #[cfg(test)]
 mod tests {
-    use icepole::env::frozen_lake::Map;
 
     use super::*;
 
-    fn lake() -> Problem {
-        Problem::Lake {
-            map: Map::four_by_four(),
-            slippery: false,
-        }
-    }
-
     #[test]
     fn value_iteration_reads_from_ready_to_converged() {
-        let mut s = Session::new(lake(), PlanMethod::Value, 0.95);
+        let mut s = Session::new(Problem::four_by_four(false), PlanMethod::Value, 0.95);
         let v = PlanningView::of(&s, 0);
         assert_eq!(
             v.status,
@@ -233,7 +225,7 @@ mod tests {
 
     #[test]
     fn policy_iteration_calls_out_where_the_policy_stopped_changing() {
-        let mut s = Session::new(lake(), PlanMethod::Policy, 0.9);
+        let mut s = Session::new(Problem::four_by_four(false), PlanMethod::Policy, 0.9);
         assert!(
             PlanningView::of(&s, 0)
                 .status

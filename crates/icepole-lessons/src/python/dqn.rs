@@ -7,12 +7,9 @@ use icepole::agents::dqn::{
     DqnConfig, EpsilonSchedule, LossKind, LossScope, Sampling, TargetNetwork, TrainSchedule,
 };
 
-use super::script::{Tag, float};
+use super::script::{Tag, float, python_bool};
 use crate::dqn::mirror::DqnMirror;
-
-fn py_bool(b: bool) -> &'static str {
-    if b { "True" } else { "False" }
-}
+use crate::stats::trailing_mean;
 
 /// The settings block: one constant per choice the recipe makes.
 fn settings(c: &DqnConfig, seed: u64) -> String {
@@ -76,11 +73,11 @@ SOLVE_WINDOW = {solve_window}",
         lr = float(c.learning_rate),
         batch = c.batch_size,
         capacity = c.replay_capacity,
-        with_replacement = py_bool(c.sampling == Sampling::WithReplacement),
-        taken = py_bool(c.loss_scope == LossScope::TakenAction),
+        with_replacement = python_bool(c.sampling == Sampling::WithReplacement),
+        taken = python_bool(c.loss_scope == LossScope::TakenAction),
         tau = float(tau),
-        double = py_bool(c.double_dqn),
-        bootstrap = py_bool(c.bootstrap_on_truncation),
+        double = python_bool(c.double_dqn),
+        bootstrap = python_bool(c.bootstrap_on_truncation),
         grad_norm = c.max_grad_norm.map_or("None".to_string(), float),
         solve_mean = float(c.solve_mean),
         solve_window = c.solve_window,
@@ -109,8 +106,10 @@ pub fn live(run: &DqnMirror, training: bool) -> (Option<Tag>, Vec<(String, Strin
     let at = |values: &[f64]| values.get(episode).copied().unwrap_or(f64::NAN);
     let mut values = vec![("episode".to_string(), episode.to_string())];
     if run.finished() {
-        let window = &lengths[lengths.len().saturating_sub(100)..];
-        let mean = window.iter().map(|&l| f64::from(l)).sum::<f64>() / window.len() as f64;
+        let mean = trailing_mean(lengths, run.solve_window())
+            .last()
+            .copied()
+            .unwrap_or(f64::NAN);
         values.push(("mean".into(), format!("{mean:.2}")));
         return (Some(Tag::Summary), values);
     }

@@ -6,11 +6,12 @@
 use icepole::agents::dqn::PythonFloat;
 use icepole::mdp::Mdp;
 
-use super::script::float;
+use super::script::{float, python_bool};
 use crate::mdp::walk::{MdpWalk, discounted_return};
 
-/// The MDP's table as a Python dict literal: `P[s][a] = [(p, s', r), ...]`.
-fn table(mdp: &Mdp) -> String {
+/// The MDP's table as a Python dict literal: `P[s][a] = [(p, s', r), ...]`, or with
+/// `terminated` as Gymnasium's `P` has it, `[(p, s', r, terminated), ...]`.
+pub(super) fn table(mdp: &Mdp, terminated: bool) -> String {
     let mut out = String::from("P = {\n");
     for s in 0..mdp.n_states() {
         out.push_str(&format!("    {s}: {{\n"));
@@ -19,8 +20,13 @@ fn table(mdp: &Mdp) -> String {
                 .outcomes(s, a)
                 .iter()
                 .map(|t| {
+                    let end = if terminated {
+                        format!(", {}", python_bool(t.terminated))
+                    } else {
+                        String::new()
+                    };
                     format!(
-                        "({}, {}, {})",
+                        "({}, {}, {}{end})",
                         float(t.probability),
                         t.next_state,
                         float(t.reward)
@@ -44,7 +50,7 @@ pub fn values(seed: u64, steps: usize, gamma: f64) -> Vec<(&'static str, String)
         ("SEED", seed.to_string()),
         ("STEPS", steps.to_string()),
         ("GAMMA", float(gamma)),
-        ("TABLE", table(&mdp)),
+        ("TABLE", table(&mdp, false)),
         ("INITIAL", format!("[{}]", initial.join(", "))),
     ]
 }

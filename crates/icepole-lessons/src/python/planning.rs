@@ -30,31 +30,10 @@ fn lake_model(rows: &str, slippery: bool) -> String {
 /// The model's lines for the three-state MDP: its table written out as a dict of the shape
 /// Gymnasium's `P` has.
 fn mdp_model(mdp: &Mdp) -> String {
-    let mut out = String::from(
-        "# The first lesson's MDP, written out: it never ends, so terminated is always False.\nP = {\n",
-    );
-    for s in 0..mdp.n_states() {
-        out.push_str(&format!("    {s}: {{\n"));
-        for a in 0..mdp.n_actions() {
-            let outcomes: Vec<String> = mdp
-                .outcomes(s, a)
-                .iter()
-                .map(|t| {
-                    format!(
-                        "({}, {}, {}, {})",
-                        float(t.probability),
-                        t.next_state,
-                        float(t.reward),
-                        if t.terminated { "True" } else { "False" }
-                    )
-                })
-                .collect();
-            out.push_str(&format!("        {a}: [{}],\n", outcomes.join(", ")));
-        }
-        out.push_str("    },\n");
-    }
-    out.push_str("}\nSTART = 0");
-    out
+    format!(
+        "# The first lesson's MDP, written out: it never ends, so terminated is always False.\n{}\nSTART = 0",
+        super::mdp::table(mdp, true)
+    )
 }
 
 /// The values of the template (`python/planning.py`) for `method` on `problem` with `gamma`.
@@ -246,23 +225,18 @@ pub fn live(session: &Session, state: usize, picked: bool) -> (Tag, Vec<(String,
 
 #[cfg(test)]
 mod tests {
-    use icepole::env::frozen_lake::Map;
 
     use super::*;
     use crate::python::script::Script;
     use crate::python::templates::PLANNING;
 
-    fn lake(slippery: bool) -> Problem {
-        Problem::Lake {
-            map: Map::four_by_four(),
-            slippery,
-        }
-    }
-
     #[test]
     fn the_template_fills_with_the_model_and_each_step_has_its_line() {
-        let script =
-            Script::fill(PLANNING.text, &values(&lake(true), PlanMethod::Value, 0.95)).unwrap();
+        let script = Script::fill(
+            PLANNING.text,
+            &values(&Problem::four_by_four(true), PlanMethod::Value, 0.95),
+        )
+        .unwrap();
         let text = script.text();
         assert!(text.contains(
             "env = gym.make(\"FrozenLake-v1\", desc=[\"SFFF\", \"FHFH\", \"FFFH\", \"HFFG\"], is_slippery=True)\n"
@@ -297,8 +271,8 @@ mod tests {
 
     #[test]
     fn the_output_is_the_sessions_run() {
-        let out = output(&lake(true), PlanMethod::Value, 0.95);
-        let mut session = Session::new(lake(true), PlanMethod::Value, 0.95);
+        let out = output(&Problem::four_by_four(true), PlanMethod::Value, 0.95);
+        let mut session = Session::new(Problem::four_by_four(true), PlanMethod::Value, 0.95);
         session.run(|| true);
         let lines: Vec<&str> = out.lines().collect();
         assert_eq!(lines.len(), session.sweeps() + 3);
@@ -310,7 +284,7 @@ mod tests {
             format!("converged after {} sweeps", session.sweeps())
         );
         assert!(lines.last().unwrap().starts_with("policy: [0, 3, "));
-        let out = output(&lake(false), PlanMethod::Policy, 0.9);
+        let out = output(&Problem::four_by_four(false), PlanMethod::Policy, 0.9);
         assert!(out.contains("improvement 1: changed ["), "{out}");
         assert!(out.contains("\nstable after "), "{out}");
         assert!(output(&Problem::ThreeState, PlanMethod::Value, 1.0).starts_with("refused: "));
@@ -321,7 +295,7 @@ mod tests {
 
     #[test]
     fn the_panel_follows_each_kind_of_step() {
-        let mut s = Session::new(lake(true), PlanMethod::Value, 0.95);
+        let mut s = Session::new(Problem::four_by_four(true), PlanMethod::Value, 0.95);
         assert_eq!(live(&s, 14, false).0, Tag::Reset);
         for _ in 0..3 {
             s.step();
@@ -343,7 +317,7 @@ mod tests {
         let next: Vec<f64> = s.explain(14).unwrap().actions.iter().map(|a| a.q).collect();
         assert_eq!(values[1].1, value_list(&next));
 
-        let mut s = Session::new(lake(false), PlanMethod::Policy, 0.9);
+        let mut s = Session::new(Problem::four_by_four(false), PlanMethod::Policy, 0.9);
         s.step();
         assert_eq!(live(&s, 0, false).0, Tag::Evaluate);
         while s.improvements().is_empty() {

@@ -33,7 +33,11 @@ step "python exports on gymnasium" scripts/check-python-exports.sh
 step "wasm-pack test: core" wasm-pack test --headless --chrome crates/icepole
 step "wasm-pack test: web" wasm-pack test --headless --chrome web
 step "trunk build --release" trunk build --release
-step "end-to-end tests" bash -c 'cd tests && node --test --test-concurrency=1 --test-reporter=spec e2e/'
+# The end-to-end tests check the page against the command line's runs (twenty DQN seeds among
+# them): built for release, those take a minute, not the five a debug build's do.
+step "release CLI" cargo build --release --locked -p icepole-cli
+step "end-to-end tests" env ICEPOLE_CLI=target/release/icepole \
+  bash -c 'cd tests && node --test --test-concurrency=1 --test-reporter=spec e2e/'
 
 printf '\n\033[1mAll checks passed in %ss:\033[0m\n' "$(($(date +%s) - started))"
 printf '%s\n' "${timings[@]}"

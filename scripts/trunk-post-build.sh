@@ -1,10 +1,18 @@
 #!/usr/bin/env bash
 # Trunk's post-build hook: lists every file of the build in precache.json, with a version made
 # from their contents, and writes that version into the service worker, so each build is a new
-# worker that caches exactly its own files (web/offline/sw.js says why).
+# worker that caches exactly its own files (web/offline/sw.js says why). The same version is
+# stamped into the page and into the second bundle's module, so that a page left open across a
+# deploy can tell that the bundle it fetches now belongs to another build, and refuse to mix
+# them (web/src/app/lesson_bundle.rs). Running it again on its own output gives the same result.
 set -euo pipefail
 dir="${TRUNK_STAGING_DIR:?run by trunk}"
 cd "$dir"
+bundle=icepole-more.js
+stamp_line='export const ICEPOLE_BUILD'
+# Unstamped first, so that the version depends on the build's contents alone.
+sed -i "/^$stamp_line = /d" "$bundle"
+sed -i 's/<meta name="icepole-build" content="[^"]*"/<meta name="icepole-build" content=""/' index.html
 files=$(find . -type f ! -name precache.json ! -name sw.js | sed 's|^\./||' | LC_ALL=C sort)
 version=$(for f in $files; do sha256sum "$f"; done | sha256sum | cut -c1-16)
 {
@@ -14,3 +22,6 @@ version=$(for f in $files; do sha256sum "$f"; done | sha256sum | cut -c1-16)
   printf ']}\n'
 } > precache.json
 sed -i "s/__ICEPOLE_VERSION__/$version/" sw.js
+printf '%s = "%s";\n' "$stamp_line" "$version" >> "$bundle"
+sed -i "s/<meta name=\"icepole-build\" content=\"\"/<meta name=\"icepole-build\" content=\"$version\"/" index.html
+grep -q "content=\"$version\"" index.html || { echo "index.html has no icepole-build meta" >&2; exit 1; }

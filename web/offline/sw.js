@@ -6,8 +6,10 @@
 // its files into a cache of its own, at once; activating it deletes the older caches. Requests
 // go to the network first (revalidating anything the browser's HTTP cache holds) and fall back
 // to the cache, so online a page always gets one build, the server's, and offline it gets one
-// build, the cached one: never a mix. (A tab left open across a new deploy that then opens a
-// lesson of the second bundle for the first time gets the new bundle beside its old page.)
+// build, the cached one: never a mix. A tab left open across a new deploy that then opens a
+// lesson of the second bundle for the first time, or starts a training worker, would fetch the
+// new build's code into its old page: the page and the bundle carry their build's version, and
+// the page refuses another's and offers a reload (web/src/platform/build.rs).
 const VERSION = '__ICEPOLE_VERSION__';
 const CACHE = `icepole-${VERSION}`;
 

@@ -2,6 +2,7 @@
 //! one of these thin wrappers, and each fails soft (a private window may refuse storage, a
 //! download may be blocked; the app still runs).
 
+pub mod build;
 pub mod canvas;
 pub mod clock;
 pub mod fetch;

@@ -16,7 +16,7 @@ use wasm_bindgen::prelude::wasm_bindgen;
 use wasm_bindgen::{JsCast, JsValue};
 use yew::prelude::*;
 
-use crate::platform::url;
+use crate::platform::{build, url};
 
 /// The event the bundle dispatches on `window` after it changed the URL's settings.
 pub const SETTINGS_EVENT: &str = "icepole-settings";
@@ -67,6 +67,12 @@ fn load(done: impl FnOnce(Result<JsValue, String>) + 'static) {
     let done = std::rc::Rc::new(RefCell::new(Some(done)));
     let (ok, err) = (done.clone(), done);
     let on_module = Closure::once(move |module: JsValue| {
+        if build::from_another_build(&module) {
+            if let Some(f) = ok.borrow_mut().take() {
+                f(Err(build::NEWER_BUILD.into()));
+            }
+            return;
+        }
         // The module's default export fetches and instantiates its wasm, next to its js.
         let init: Result<Promise, JsValue> =
             call(&module, "default", &[]).and_then(|p| p.dyn_into());
@@ -149,11 +155,21 @@ pub fn bundled_lesson(props: &BundledLessonProps) -> Html {
     html! {
         <>
             if let Some(Err(why)) = &*state {
-                <p class="error" role="alert">{ format!("This lesson could not be opened: {why}. Reload the page to try again.") }</p>
+                <div class="error" role="alert">
+                    <p>{ format!("This lesson could not be opened: {why}. Reloading keeps the settings, which are in the address.") }</p>
+                    <button type="button" onclick={Callback::from(|_| reload())}>{ "Reload the page" }</button>
+                </div>
             } else if state.is_none() {
                 <p class="note" aria-busy="true">{ "Loading the lesson..." }</p>
             }
             <div class="lesson-bundle" ref={node} />
         </>
+    }
+}
+
+/// Reloads the page (its settings are in the address, so nothing of them is lost).
+fn reload() {
+    if let Some(window) = web_sys::window() {
+        let _ = window.location().reload();
     }
 }

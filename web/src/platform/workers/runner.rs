@@ -18,6 +18,7 @@ use web_sys::{ErrorEvent, MessageEvent, Worker, WorkerOptions, WorkerType};
 
 use super::backend::{self, Backend};
 use super::main_thread;
+use crate::platform::build;
 
 /// The worker's entry point next to the page (`web/worker-start.js`).
 pub const WORKER_SCRIPT: &str = "worker-start.js";
@@ -88,7 +89,12 @@ impl Inner {
             // A module worker: the script imports the second bundle's module.
             let options = WorkerOptions::new();
             options.set_type(WorkerType::Module);
-            Worker::new_with_options(WORKER_SCRIPT, &options)
+            // The page's build goes with it: the worker refuses a bundle of another one.
+            let script = match build::page_build() {
+                Some(version) => format!("{WORKER_SCRIPT}?build={version}"),
+                None => WORKER_SCRIPT.to_string(),
+            };
+            Worker::new_with_options(&script, &options)
                 .map_err(|e| e.as_string().unwrap_or_default())
         } else {
             Err(String::new())

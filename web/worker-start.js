@@ -6,7 +6,7 @@ import init, * as bundle from './icepole-more.js';
 
 const expected = new URL(import.meta.url).searchParams.get('build');
 const refuse = () => {
-  throw new Error('a newer version of icepole was published after this page was opened; reload the page');
+  throw new Error('a newer version of icepole was published since this page loaded; reload the page');
 };
 (expected && bundle.ICEPOLE_BUILD && expected !== bundle.ICEPOLE_BUILD
   ? Promise.resolve().then(refuse)

@@ -8,7 +8,7 @@ use js_sys::Reflect;
 use wasm_bindgen::JsValue;
 
 /// What the page says when code it fetches belongs to a newer build.
-pub const NEWER_BUILD: &str = "a newer version of icepole was published after this page was opened";
+pub const NEWER_BUILD: &str = "a newer version of icepole was published since this page loaded";
 
 /// The page's build, `None` where nothing stamped it (a build without Trunk's hook).
 pub fn page_build() -> Option<String> {

@@ -32,6 +32,8 @@ async function pageRuns(page) {
   }));
 }
 
+/** A request for the worker's script, which carries the page's build (`?build=`). */
+const isWorkerScript = (url) => new URL(url).pathname.endsWith('/worker-start.js');
 const liveWorkers = (page) => page.evaluate(() => Number(document.documentElement.dataset.trainingWorkers ?? 0));
 const phase = (page) => page.locator('.dqn-seeds').getAttribute('data-phase');
 
@@ -77,7 +79,7 @@ test('the worker\'s code loads on first use, not with the page', async (t) => {
     await page.getByRole('button', { name: 'Train', exact: true }).click();
     await page.waitForFunction(() => /Episode [1-9]/.test(document.querySelector('.dqn-status').textContent));
     const after = requested.slice(before);
-    assert.ok(after.some((u) => u.endsWith('/worker-start.js')), 'the worker started');
+    assert.ok(after.some(isWorkerScript), 'the worker started');
     // The page imported the second bundle already; the worker imports it once more.
     assert.ok(after.some((u) => u.endsWith('/icepole-more.js')), 'the worker loaded the second bundle');
     assert.equal(await liveWorkers(page), 1);
@@ -175,7 +177,7 @@ test('without workers (workers=0) the page trains on its main thread, says so, a
     speedTarget(t, 'DQN improved recipe on the main thread (workers=0), wall time to solve', (Date.now() - t0) / 1000, { target: 20, sanity: 120, unit: 's' });
     assert.match(await page.locator('.dqn-log').innerText(), /Solved after 74 trials/);
     assert.equal(await liveWorkers(page), 0, 'no worker started');
-    assert.ok(!requested.some((u) => u.endsWith('/worker-start.js')), 'no worker script requested');
+    assert.ok(!requested.some(isWorkerScript), 'no worker script requested');
   });
 });
 

@@ -1,11 +1,20 @@
-//! Every run of a race on this thread: round robin, each turn finishing one run's episode in
-//! progress, so all runs move through their episodes together and the averaged curves grow
-//! from the left. The caller's clock decides when a slice ends (a few milliseconds of each
-//! animation frame), checked every [`CHUNK`] steps, so a long episode cannot hold a frame.
+//! A race's runs and their tally, driven either on this thread or by a pool of workers.
+//!
+//! On this thread ([`Race::work`]) every run goes round robin, each turn finishing one run's
+//! episode in progress, so all runs move through their episodes together and the averaged
+//! curves grow from the left. The caller's clock decides when a slice ends (a few
+//! milliseconds of each animation frame), checked every [`CHUNK`] steps, so a long episode
+//! cannot hold a frame.
+//!
+//! For workers, the race hands out its unfinished runs one at a time
+//! ([`Race::next_request`]) and folds in what they report ([`Race::apply`]); a run that
+//! fails ([`Race::fail`]) is left out and the others go on. A run is the same wherever it
+//! runs, so the two drivers give the same numbers, and a race stepped here can go on there.
 
-use super::race_config::RaceConfig;
-use super::run::CliffRun;
+use super::race_config::{RaceConfig, RunSpec};
+use super::run::{CliffRun, RunReport};
 use super::tally::Tally;
+use crate::jobs::request::JobRequest;
 
 /// Steps between two looks at the clock.
 pub const CHUNK: usize = 256;
@@ -21,6 +30,10 @@ pub struct Race {
     /// Why the race cannot run (the core's message for bad settings).
     error: Option<String>,
     steps: u64,
+    /// Runs handed out to workers so far, in the order of `runs`.
+    handed_out: usize,
+    /// The runs that failed in a worker, and why.
+    failures: Vec<(RunSpec, String)>,
 }
 
 impl Race {
@@ -45,6 +58,8 @@ impl Race {
             next: 0,
             error,
             steps: 0,
+            handed_out: 0,
+            failures: Vec::new(),
         }
     }
 
@@ -55,7 +70,7 @@ impl Race {
         let mut idle_turns = 0;
         while idle_turns < n && keep_going() {
             let run = &mut self.runs[self.next];
-            if run.is_finished() {
+            if run.is_finished() || self.tally.is_run_finished(run.spec()) {
                 idle_turns += 1;
                 self.next = (self.next + 1) % n;
                 continue;
@@ -71,12 +86,17 @@ impl Race {
         self.report(&touched);
     }
 
-    /// One more episode of every run (the Step button).
+    /// One more episode of every run (the Step button). A run that workers took further
+    /// first catches up here to the episodes they reported.
     pub fn step_episode(&mut self) {
-        let touched = vec![true; self.runs.len()];
-        for run in &mut self.runs {
-            let before = run.episodes();
-            while run.episodes() == before && !run.is_finished() {
+        let mut touched = vec![false; self.runs.len()];
+        for (run, touched) in self.runs.iter_mut().zip(&mut touched) {
+            if self.tally.is_run_finished(run.spec()) {
+                continue;
+            }
+            *touched = true;
+            let target = self.tally.episodes_of(run.spec()).max(run.episodes()) + 1;
+            while run.episodes() < target && !run.is_finished() {
                 self.steps += run.advance_episode(CHUNK) as u64;
             }
         }
@@ -86,8 +106,51 @@ impl Race {
 
     fn report(&mut self, touched: &[bool]) {
         for (run, _) in self.runs.iter_mut().zip(touched).filter(|(_, t)| **t) {
+            // A run on this thread follows on from what it reported, or repeats episodes a
+            // worker reported first: the tally takes both.
             self.tally.absorb(run.report());
         }
+    }
+
+    /// The next unfinished run for a worker, by its index, and its request; `None` once
+    /// every run is handed out.
+    pub fn next_request(&mut self) -> Option<(usize, JobRequest)> {
+        while let Some(run) = self.runs.get(self.handed_out) {
+            let index = self.handed_out;
+            self.handed_out += 1;
+            if !self.tally.is_run_finished(run.spec()) {
+                let (config, spec) = (self.config, run.spec());
+                return Some((index, JobRequest::CliffRun { config, spec }));
+            }
+        }
+        None
+    }
+
+    /// Takes in a worker's report of run `index`; a report for another run, or one that
+    /// leaves a gap, changes nothing and is an error.
+    pub fn apply(&mut self, index: usize, report: RunReport) -> Result<(), String> {
+        let run = self.runs.get(index).ok_or("there is no such run")?;
+        if report.spec != run.spec() {
+            return Err("a report did not fit its run".into());
+        }
+        if self.tally.absorb(report) {
+            Ok(())
+        } else {
+            Err("a report left a gap after the ones before it".into())
+        }
+    }
+
+    /// Ends run `index` with an error (a worker that stopped); the others go on without it.
+    pub fn fail(&mut self, index: usize, why: String) {
+        if let Some(run) = self.runs.get(index) {
+            self.tally.fail(run.spec());
+            self.failures.push((run.spec(), why));
+        }
+    }
+
+    /// The runs that failed, and why, in the order they failed.
+    pub fn failures(&self) -> &[(RunSpec, String)] {
+        &self.failures
     }
 
     /// The results so far.
@@ -105,28 +168,28 @@ impl Race {
         if self.is_finished() {
             return 1.0;
         }
-        let done: usize = self.runs.iter().map(CliffRun::episodes).sum();
+        let done = self.tally.known_episodes();
         done as f64 / (self.runs.len() * self.config.episodes).max(1) as f64
     }
 
     /// Whether every run is over (or the race cannot run).
     pub fn is_finished(&self) -> bool {
-        self.error.is_some() || self.runs.iter().all(CliffRun::is_finished)
+        self.error.is_some() || self.tally.is_finished()
     }
 
-    /// Whether any run has taken a step.
+    /// Whether any run has taken a step here or been handed to a worker.
     pub fn is_started(&self) -> bool {
-        self.steps > 0
+        self.steps > 0 || self.handed_out > 0
     }
 
-    /// Environment steps taken by all runs together.
+    /// Environment steps taken by all runs together on this thread.
     pub fn steps(&self) -> u64 {
         self.steps
     }
 
     /// Runs that stopped at the step limit before their last episode.
     pub fn stopped_runs(&self) -> usize {
-        self.runs.iter().filter(|r| r.hit_step_limit()).count()
+        self.tally.stopped_runs(self.config.episodes)
     }
 
     /// Why the race cannot run, if it cannot.

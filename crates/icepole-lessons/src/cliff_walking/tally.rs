@@ -6,7 +6,10 @@
 //!
 //! Reports may come in any order (one thread round robin, or workers finishing when they
 //! finish): each episode's mean is taken over the seeds in seed order once all of them have
-//! reached it, so the numbers do not depend on the order.
+//! reached it, so the numbers do not depend on the order. A run may also report episodes the
+//! tally has already (a worker starts a run from its seed after the page stepped it): a run
+//! is the same wherever it runs, so those are skipped. A seed whose run failed is left out of
+//! its agent's means, and the other seeds go on.
 
 use icepole::agents::{TdAlgorithm, rollout};
 use icepole::env::cliff_walking::{CliffWalking, Walk, walk};
@@ -14,7 +17,7 @@ use icepole::rng::Pcg64;
 use rand_core::SeedableRng;
 
 use super::path_kind::PathKind;
-use super::race_config::agent_index;
+use super::race_config::{RunSpec, agent_index};
 use super::run::RunReport;
 
 /// One agent's results.
@@ -26,8 +29,32 @@ struct AgentTally {
     means: Vec<f64>,
     /// Each seed's latest greedy path, once it has reported.
     walks: Vec<Option<Walk>>,
-    /// Seeds whose run is over.
-    finished: usize,
+    /// Whether each seed's run is over (every episode run, the step limit, or a failure).
+    finished: Vec<bool>,
+    /// Whether each seed's run failed; its sums are left out of the means.
+    failed: Vec<bool>,
+}
+
+impl AgentTally {
+    /// Extends the means as far as every seed that has not failed has got, each the mean
+    /// over those seeds in seed order.
+    fn extend_means(&mut self) {
+        let live = || {
+            self.per_seed
+                .iter()
+                .zip(&self.failed)
+                .filter(|(_, failed)| !**failed)
+                .map(|(sums, _)| sums)
+        };
+        let count = live().count();
+        let reached = live().map(Vec::len).min().unwrap_or(0);
+        let mut means = Vec::new();
+        for episode in self.means.len()..reached {
+            let total: f64 = live().map(|s| s[episode]).sum();
+            means.push(total / count as f64);
+        }
+        self.means.extend(means);
+    }
 }
 
 /// The most moves of a sampled greedy episode on slippery ground (the command line's cap).
@@ -76,7 +103,8 @@ impl Tally {
             per_seed: vec![Vec::new(); seeds],
             means: Vec::new(),
             walks: vec![None; seeds],
-            finished: 0,
+            finished: vec![false; seeds],
+            failed: vec![false; seeds],
         };
         Tally {
             agents: [agent.clone(), agent.clone(), agent],
@@ -85,28 +113,74 @@ impl Tally {
         }
     }
 
-    /// Folds in one report. Reports of a seed must come in episode order (each run's do);
-    /// a report that does not follow on from the last one is ignored.
-    pub fn absorb(&mut self, report: RunReport) {
+    /// Folds in one report. Reports of a seed must come in episode order (each run's do),
+    /// but may repeat episodes already known, which are skipped; a report that leaves a gap
+    /// after the known ones, or names no seed of the race, changes nothing. Returns whether
+    /// the report was taken.
+    pub fn absorb(&mut self, report: RunReport) -> bool {
+        let slippery = self.slippery;
         let agent = &mut self.agents[agent_index(report.spec.algorithm)];
         let seed = report.spec.seed_index;
         let Some(sums) = agent.per_seed.get_mut(seed) else {
-            return;
+            return false;
         };
-        if report.first_episode != sums.len() {
+        let known = sums.len();
+        if report.first_episode > known || agent.failed[seed] {
+            return false;
+        }
+        let reported = report.first_episode + report.reward_sums.len();
+        let new = report.reward_sums.get(known - report.first_episode..);
+        sums.extend_from_slice(new.unwrap_or_default());
+        // A report behind what is known (a restarted run catching up) has an older policy.
+        if reported >= known {
+            agent.walks[seed] = greedy_walk(&report.policy, slippery, report.spec.seed);
+        }
+        agent.finished[seed] |= report.finished && reported >= known;
+        agent.extend_means();
+        true
+    }
+
+    /// Ends `spec`'s run with a failure: its seed is left out of its agent's means and paths.
+    pub fn fail(&mut self, spec: RunSpec) {
+        let agent = &mut self.agents[agent_index(spec.algorithm)];
+        if spec.seed_index >= agent.per_seed.len() {
             return;
         }
-        sums.extend_from_slice(&report.reward_sums);
-        agent.walks[seed] = greedy_walk(&report.policy, self.slippery, report.spec.seed);
-        if report.finished {
-            agent.finished += 1;
-        }
-        let reached = agent.per_seed.iter().map(Vec::len).min().unwrap_or(0);
-        while agent.means.len() < reached {
-            let episode = agent.means.len();
-            let total: f64 = agent.per_seed.iter().map(|s| s[episode]).sum();
-            agent.means.push(total / self.seeds as f64);
-        }
+        agent.failed[spec.seed_index] = true;
+        agent.finished[spec.seed_index] = true;
+        agent.walks[spec.seed_index] = None;
+        // The means so far counted the failed seed: take them again over the others.
+        agent.means.clear();
+        agent.extend_means();
+    }
+
+    /// The episodes `spec`'s run has reported.
+    pub fn episodes_of(&self, spec: RunSpec) -> usize {
+        let agent = &self.agents[agent_index(spec.algorithm)];
+        agent.per_seed.get(spec.seed_index).map_or(0, Vec::len)
+    }
+
+    /// Whether `spec`'s run is over (or failed).
+    pub fn is_run_finished(&self, spec: RunSpec) -> bool {
+        let agent = &self.agents[agent_index(spec.algorithm)];
+        agent.finished.get(spec.seed_index).copied().unwrap_or(true)
+    }
+
+    /// Runs that are over with fewer than `episodes` episodes and did not fail: they stopped
+    /// at the step limit.
+    pub fn stopped_runs(&self, episodes: usize) -> usize {
+        let stopped = |a: &AgentTally| {
+            (0..self.seeds)
+                .filter(|&i| a.finished[i] && !a.failed[i] && a.per_seed[i].len() < episodes)
+                .count()
+        };
+        self.agents.iter().map(stopped).sum()
+    }
+
+    /// Episodes reported by all runs together.
+    pub fn known_episodes(&self) -> usize {
+        let agent = |a: &AgentTally| a.per_seed.iter().map(Vec::len).sum::<usize>();
+        self.agents.iter().map(agent).sum()
     }
 
     /// `algorithm`'s sum of rewards per episode, averaged over the seeds, for the episodes
@@ -172,14 +246,13 @@ impl Tally {
 
     /// Whether every run of every agent is over.
     pub fn is_finished(&self) -> bool {
-        self.agents.iter().all(|a| a.finished >= self.seeds)
+        self.agents.iter().all(|a| a.finished.iter().all(|f| *f))
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cliff_walking::race_config::RunSpec;
 
     fn report(algorithm: TdAlgorithm, seed_index: usize, first: usize, sums: &[f64]) -> RunReport {
         // Up from the start, along row 2, down to the goal: the edge.
@@ -206,10 +279,18 @@ mod tests {
         assert!(t.means(TdAlgorithm::Sarsa).is_empty());
         t.absorb(report(TdAlgorithm::Sarsa, 0, 0, &[-10.0]));
         assert_eq!(t.means(TdAlgorithm::Sarsa), [-20.0]);
-        // A report that skips episodes is refused; the next one in order is taken.
-        t.absorb(report(TdAlgorithm::Sarsa, 0, 5, &[-1.0]));
-        t.absorb(report(TdAlgorithm::Sarsa, 0, 1, &[-40.0, -50.0]));
+        // A report that skips episodes is refused; the next one in order is taken, and one
+        // that repeats known episodes (a run started again) adds only the new ones.
+        assert!(!t.absorb(report(TdAlgorithm::Sarsa, 0, 5, &[-1.0])));
+        t.absorb(report(TdAlgorithm::Sarsa, 0, 0, &[-10.0, -40.0, -50.0]));
         assert_eq!(t.means(TdAlgorithm::Sarsa), [-20.0, -30.0, -30.0]);
+        assert_eq!(
+            (
+                t.episodes_of(report(TdAlgorithm::Sarsa, 0, 0, &[]).spec),
+                t.known_episodes()
+            ),
+            (3, 6)
+        );
         assert_eq!(t.recent_mean(TdAlgorithm::Sarsa, 2), Some(-30.0));
         assert_eq!(t.recent_mean(TdAlgorithm::QLearning, 2), None);
         assert_eq!(t.episodes_done(), 0, "Q-learning has not reported yet");
@@ -220,5 +301,32 @@ mod tests {
         );
         assert_eq!(t.kind_counts(TdAlgorithm::Sarsa), [2, 0, 0, 0]);
         assert!(!t.is_finished());
+    }
+
+    #[test]
+    fn a_failed_seed_is_left_out_and_the_others_finish_the_race() {
+        let mut t = Tally::new(2, false);
+        let finish = |mut r: RunReport| {
+            r.finished = true;
+            r
+        };
+        for a in TdAlgorithm::ALL {
+            t.absorb(finish(report(a, 0, 0, &[-10.0, -20.0])));
+        }
+        t.absorb(report(TdAlgorithm::QLearning, 1, 0, &[-30.0]));
+        assert_eq!(t.means(TdAlgorithm::QLearning), [-20.0]);
+        t.fail(report(TdAlgorithm::QLearning, 1, 0, &[]).spec);
+        assert_eq!(t.means(TdAlgorithm::QLearning), [-10.0, -20.0]);
+        assert_eq!(t.kind_counts(TdAlgorithm::QLearning), [1, 0, 0, 0]);
+        assert!(!t.absorb(report(TdAlgorithm::QLearning, 1, 1, &[-1.0])));
+        for a in [TdAlgorithm::Sarsa, TdAlgorithm::ExpectedSarsa] {
+            t.absorb(finish(report(a, 1, 0, &[-10.0])));
+        }
+        assert!(t.is_finished());
+        assert_eq!(
+            t.stopped_runs(2),
+            2,
+            "the two one-episode runs, not the failed one"
+        );
     }
 }

@@ -149,6 +149,13 @@ impl CliffView {
         if let Some(e) = race.error() {
             notes.push(format!("These settings cannot be trained: {e}."));
         }
+        for (spec, why) in race.failures() {
+            let name = spec.algorithm.name();
+            notes.push(format!(
+                "{name} on seed {} could not finish: {why} {name}'s mean leaves that seed out; the other runs go on.",
+                spec.seed
+            ));
+        }
         if clamped {
             notes.push(format!(
                 "This page runs at most {} episodes per run (it keeps all {} runs in memory); using {}.",

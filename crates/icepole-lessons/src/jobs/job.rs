@@ -3,6 +3,7 @@
 
 use super::report::JobReport;
 use super::request::JobRequest;
+use crate::cliff_walking::run_job::CliffRunJob;
 use crate::dqn::lesson_job::DqnLessonJob;
 use crate::dqn::seed_job::DqnSeedJob;
 use crate::q_learning::compare_job::CompareJob;
@@ -18,6 +19,8 @@ pub enum Job {
     QLearningFast(FastJob),
     /// One run of the slippery-versus-firm comparison.
     QLearningCompare(CompareJob),
+    /// One run of a CliffWalking race.
+    CliffRun(CliffRunJob),
 }
 
 impl Job {
@@ -38,6 +41,9 @@ impl Job {
             } => Job::DqnSeed(DqnSeedJob::new(*recipe, overrides, *seed)?),
             JobRequest::QLearningFast { run } => Job::QLearningFast(FastJob::new(run)?),
             JobRequest::QLearningCompare { run } => Job::QLearningCompare(CompareJob::new(run)?),
+            JobRequest::CliffRun { config, spec } => {
+                Job::CliffRun(CliffRunJob::new(config, *spec)?)
+            }
         })
     }
 
@@ -48,6 +54,7 @@ impl Job {
             Job::DqnSeed(j) => JobReport::DqnSeed(j.run_for(budget_ms, now)),
             Job::QLearningFast(j) => JobReport::QLearningFast(j.run_for(budget_ms, now)),
             Job::QLearningCompare(j) => JobReport::QLearningCompare(j.run_for(budget_ms, now)),
+            Job::CliffRun(j) => JobReport::CliffRun(j.run_for(budget_ms, now)),
         }
     }
 
@@ -59,6 +66,7 @@ impl Job {
             Job::DqnSeed(j) => JobReport::DqnSeed(j.report()),
             Job::QLearningFast(j) => JobReport::QLearningFast(j.report(now_ms, true)),
             Job::QLearningCompare(j) => JobReport::QLearningCompare(j.report()),
+            Job::CliffRun(j) => JobReport::CliffRun(j.report()),
         }
     }
 
@@ -77,6 +85,7 @@ impl Job {
             Job::DqnSeed(j) => j.is_finished(),
             Job::QLearningFast(j) => j.is_finished(),
             Job::QLearningCompare(j) => j.is_finished(),
+            Job::CliffRun(j) => j.is_finished(),
         }
     }
 }

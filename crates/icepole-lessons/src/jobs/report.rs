@@ -2,6 +2,7 @@
 //! bytes ([`Wire`]).
 
 use super::wire::{Reader, Wire, WireError, Writer};
+use crate::cliff_walking::RunReport;
 use crate::dqn::report::{DqnReport, SeedReport};
 use crate::q_learning::remote::{CompareReport, QRunReport};
 
@@ -16,6 +17,8 @@ pub enum JobReport {
     QLearningFast(QRunReport),
     /// One run of the slippery-versus-firm comparison.
     QLearningCompare(CompareReport),
+    /// One run of a CliffWalking race.
+    CliffRun(RunReport),
     /// The run could not start (a setting the core rejects), and why.
     Rejected(String),
 }
@@ -28,6 +31,7 @@ impl JobReport {
             JobReport::DqnSeed(r) => r.end.is_some(),
             JobReport::QLearningFast(r) => r.finished,
             JobReport::QLearningCompare(r) => r.done.is_some(),
+            JobReport::CliffRun(r) => r.finished,
             JobReport::Rejected(_) => true,
         }
     }
@@ -68,6 +72,10 @@ impl Wire for FromWorker {
                 w.u8(5);
                 w.str(why);
             }
+            JobReport::CliffRun(r) => {
+                w.u8(6);
+                r.put(w);
+            }
         }
     }
 
@@ -80,8 +88,8 @@ impl Wire for FromWorker {
 /// knows the reports of its lessons, so that a bundle holds no code for the others' reports.
 pub type Decoder = fn(&[u8]) -> Result<FromWorker, WireError>;
 
-/// The Q-learning lesson's [`Decoder`]: a DQN report is an error (the first bundle, which has
-/// no DQN lesson, then holds none of their code).
+/// The tabular lessons' [`Decoder`] (Q-learning's and CliffWalking's): a DQN report is an
+/// error (the first bundle, which has no DQN lesson, then holds none of their code).
 pub fn q_learning_message(bytes: &[u8]) -> Result<FromWorker, WireError> {
     decode::<true, false>(bytes)
 }
@@ -98,7 +106,8 @@ fn decode<const Q: bool, const DQN: bool>(bytes: &[u8]) -> Result<FromWorker, Wi
     Ok(message)
 }
 
-/// A message whose report, if any, is a Q-learning one (when `Q`) or a DQN one (when `DQN`).
+/// A message whose report, if any, is a tabular one, Q-learning's or CliffWalking's (when
+/// `Q`), or a DQN one (when `DQN`).
 fn take_some<const Q: bool, const DQN: bool>(r: &mut Reader<'_>) -> Result<FromWorker, WireError> {
     let report = match r.u8()? {
         0 => return Ok(FromWorker::Ready),
@@ -107,6 +116,7 @@ fn take_some<const Q: bool, const DQN: bool>(r: &mut Reader<'_>) -> Result<FromW
         3 if Q => JobReport::QLearningFast(QRunReport::take(r)?),
         4 if Q => JobReport::QLearningCompare(CompareReport::take(r)?),
         5 => JobReport::Rejected(r.string()?),
+        6 if Q => JobReport::CliffRun(RunReport::take(r)?),
         _ => return Err(WireError),
     };
     Ok(FromWorker::Report(Box::new(report)))
@@ -130,7 +140,7 @@ mod tests {
         ] {
             assert_eq!(FromWorker::from_bytes(&message.to_bytes()), Ok(message));
         }
-        assert!(FromWorker::from_bytes(&[6]).is_err());
+        assert!(FromWorker::from_bytes(&[7]).is_err());
     }
 
     #[test]

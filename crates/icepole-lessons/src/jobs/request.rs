@@ -2,6 +2,7 @@
 //! under way ([`ToWorker`]), as bytes ([`Wire`]).
 
 use super::wire::{Reader, Wire, WireError, Writer};
+use crate::cliff_walking::{RaceConfig, RunSpec};
 use crate::dqn::params::{DqnParam, Overrides, Recipe};
 use crate::q_learning::remote::QRunSpec;
 
@@ -37,6 +38,13 @@ pub enum JobRequest {
     QLearningCompare {
         /// The run.
         run: QRunSpec,
+    },
+    /// One run of a CliffWalking race: an agent on a seed.
+    CliffRun {
+        /// The settings every run of the race shares.
+        config: RaceConfig,
+        /// The agent and the seed.
+        spec: RunSpec,
     },
 }
 
@@ -108,6 +116,11 @@ impl Wire for JobRequest {
                 w.u8(3);
                 run.put(w);
             }
+            JobRequest::CliffRun { config, spec } => {
+                w.u8(4);
+                config.put(w);
+                spec.put(w);
+            }
         }
     }
 
@@ -135,6 +148,10 @@ impl Wire for JobRequest {
             },
             3 => JobRequest::QLearningCompare {
                 run: QRunSpec::take(r)?,
+            },
+            4 => JobRequest::CliffRun {
+                config: RaceConfig::take(r)?,
+                spec: RunSpec::take(r)?,
             },
             _ => return Err(WireError),
         })

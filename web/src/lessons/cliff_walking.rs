@@ -4,5 +4,6 @@
 
 mod guesses;
 mod lesson;
+mod race_driver;
 
 pub use lesson::CliffWalkingLesson;

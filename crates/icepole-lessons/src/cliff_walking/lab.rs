@@ -1,12 +1,15 @@
 //! The CliffWalking lesson's state machine: a race, the learner's guesses, and whether the
-//! race is playing. Train plays the race a slice per frame until every run is over; Step runs
-//! one more episode of every run; new settings start a new race. Training of any kind freezes
-//! the guesses; a new race lets the learner guess again.
+//! race is playing. Train plays the race until every run is over, in workers (which take the
+//! runs the lab hands out and report back) or a slice per frame on this thread; Step runs one
+//! more episode of every run, here; new settings start a new race. Training of any kind
+//! freezes the guesses; a new race lets the learner guess again.
 
 use super::path_kind::PathKind;
 use super::prompt::Prompt;
 use super::race::Race;
 use super::race_config::RaceConfig;
+use super::run::RunReport;
+use crate::jobs::request::JobRequest;
 
 /// Milliseconds of racing per animation frame: half a 60 Hz frame. Fixed rather than adaptive
 /// (as the Q-learning lesson's budget is): the page redraws its canvases only every tenth of a
@@ -72,10 +75,33 @@ impl CliffLab {
         }
         let start = now();
         self.race.work(|| now() - start < WORK_MS);
+        self.stop_if_finished();
+        self.playing
+    }
+
+    /// The next run for a worker and its request ([`Race::next_request`]).
+    pub fn next_request(&mut self) -> Option<(usize, JobRequest)> {
+        self.race.next_request()
+    }
+
+    /// Takes in a worker's report of run `index` ([`Race::apply`]); stops playing once every
+    /// run is over.
+    pub fn apply(&mut self, index: usize, report: RunReport) -> Result<(), String> {
+        let taken = self.race.apply(index, report);
+        self.stop_if_finished();
+        taken
+    }
+
+    /// Ends run `index` with an error ([`Race::fail`]); stops playing once every run is over.
+    pub fn fail(&mut self, index: usize, why: String) {
+        self.race.fail(index, why);
+        self.stop_if_finished();
+    }
+
+    fn stop_if_finished(&mut self) {
         if self.race.is_finished() {
             self.playing = false;
         }
-        self.playing
     }
 
     /// Records a guess; false once the guesses are frozen.

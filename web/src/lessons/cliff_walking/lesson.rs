@@ -1,6 +1,8 @@
 //! The CliffWalking lesson's page: the guesses, the controls, the chart and the three grids.
-//! What it shows comes from the model's [`CliffView`]; the race runs a slice per animation
-//! frame ([`CliffLab::frame`]), so the page never freezes.
+//! What it shows comes from the model's [`CliffView`]; the race's runs train in Web Workers,
+//! or on the main thread a slice per animation frame ([`race_driver`]), so the page never
+//! freezes, and the page says which. New settings, Reset and leaving the lesson stop the race
+//! (every worker terminated).
 
 use std::rc::Rc;
 
@@ -15,11 +17,12 @@ use web_sys::{HtmlCanvasElement, HtmlInputElement};
 use yew::prelude::*;
 
 use super::guesses::guesses;
+use super::race_driver::{self, RaceDriver};
 use crate::draw::charts::cliff_walking::draw_reward_sums;
 use crate::draw::cliff_grid;
 use crate::lessons::props::LessonProps;
 use crate::platform::clock::now_ms;
-use crate::platform::frame_loop::FrameLoop;
+use crate::platform::workers::backend;
 use crate::platform::{canvas, media};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
 use crate::widgets::code_panel::CodePanel;
@@ -45,50 +48,64 @@ pub fn cliff_walking_lesson(props: &LessonProps) -> Html {
     let lab = use_mut_ref(|| CliffLab::new(config));
     // Bumped on every new race, so the canvases redraw even when the numbers look alike.
     let generation = use_mut_ref(|| 0u64);
-    let frames = use_mut_ref(|| None::<FrameLoop>);
+    let driver = use_mut_ref(|| None::<RaceDriver>);
     // The canvases' version and when it was last bumped.
     let drawn = use_mut_ref(|| (u64::MAX, 0.0f64));
     let refresh = use_force_update();
+    {
+        // Leaving the lesson stops the race: its frame loop, or its workers.
+        let driver = driver.clone();
+        use_effect_with((), move |_| move || drop(driver.borrow_mut().take()));
+    }
+    let backend = backend::choose(s.workers);
     if *lab.borrow().race().config() != config {
-        *frames.borrow_mut() = None;
+        *driver.borrow_mut() = None;
         lab.borrow_mut().reset(config);
         *generation.borrow_mut() += 1;
     }
 
     let on_toggle = {
-        let (lab, frames, refresh) = (lab.clone(), frames.clone(), refresh.clone());
+        let (lab, driver, refresh, backend) = (
+            lab.clone(),
+            driver.clone(),
+            refresh.clone(),
+            backend.clone(),
+        );
         Callback::from(move |_: MouseEvent| {
             if lab.borrow().is_playing() {
-                lab.borrow_mut().pause();
-                *frames.borrow_mut() = None;
-            } else if lab.borrow_mut().play() {
-                let (lab, refresh) = (lab.clone(), refresh.clone());
-                *frames.borrow_mut() = Some(FrameLoop::start(move |_| {
-                    let playing = lab.borrow_mut().frame(now_ms);
-                    refresh.force_update();
-                    playing
-                }));
+                race_driver::pause(&lab, &driver);
+            } else {
+                let redraw = refresh.clone();
+                race_driver::play(
+                    &lab,
+                    &driver,
+                    &backend,
+                    Rc::new(move || redraw.force_update()),
+                );
             }
             refresh.force_update();
         })
     };
     let on_step = {
-        let (lab, frames, refresh) = (lab.clone(), frames.clone(), refresh.clone());
+        let (lab, driver, refresh) = (lab.clone(), driver.clone(), refresh.clone());
         Callback::from(move |_: MouseEvent| {
-            *frames.borrow_mut() = None;
             lab.borrow_mut().step();
+            if lab.borrow().race().is_finished() {
+                // Paused workers have nothing left to run.
+                *driver.borrow_mut() = None;
+            }
             refresh.force_update();
         })
     };
     let on_reset = {
-        let (lab, frames, refresh, generation) = (
+        let (lab, driver, refresh, generation) = (
             lab.clone(),
-            frames.clone(),
+            driver.clone(),
             refresh.clone(),
             generation.clone(),
         );
         Callback::from(move |_: MouseEvent| {
-            *frames.borrow_mut() = None;
+            *driver.borrow_mut() = None;
             lab.borrow_mut().reset(config);
             *generation.borrow_mut() += 1;
             refresh.force_update();
@@ -121,6 +138,7 @@ pub fn cliff_walking_lesson(props: &LessonProps) -> Html {
     let view = CliffView::of(&l, RaceConfig::clamps_episodes(&s));
     let (playing, finished) = (l.is_playing(), l.race().is_finished());
     let prompt = *l.prompt();
+    let known_episodes = l.race().tally().known_episodes();
     // Once every run is over, the script's last line prints each agent's mean: light it.
     let summary = recent_means(l.race().tally()).filter(|_| finished && l.race().error().is_none());
     drop(l);
@@ -134,7 +152,8 @@ pub fn cliff_walking_lesson(props: &LessonProps) -> Html {
     // the race's time), and always once it stops.
     let version = {
         let mut d = drawn.borrow_mut();
-        let key = (*generation.borrow() << 32) | view.episodes_done as u64;
+        // Every reported episode counts: runs land whole from workers, before the means grow.
+        let key = (*generation.borrow() << 32) | known_episodes as u64;
         if key != d.0 && (!playing || now_ms() - d.1 >= REDRAW_MS) {
             *d = (key, now_ms());
         }
@@ -178,6 +197,7 @@ pub fn cliff_walking_lesson(props: &LessonProps) -> Html {
                     data-episodes={view.episodes_done.to_string()} data-finished={finished.to_string()}>
                     { format!("{:.0}%", view.progress * 100.0) }</progress>
                 <p class="status" id="cliff-status" role="status">{ view.status.clone() }</p>
+                <p class="note" id="cliff-backend">{ backend.describe() }</p>
                 { for view.notes.iter().map(|n| html! { <p class="note">{ n.clone() }</p> }) }
                 <div class="field">
                     <label for="field-epsilon">{ format!("Exploration epsilon: {}", s.epsilon) }</label>

@@ -56,6 +56,10 @@ pub fn paint(
 ) {
     let (size, x0, y0) = layout(width, height, ROWS, COLS);
     ctx.clear_rect(0.0, 0.0, width, height);
+    // The context keeps the last paint's round caps and joins: without this the cliff's rim
+    // would look different on a grid drawn before (how often depends on when runs land).
+    ctx.set_line_cap("butt");
+    ctx.set_line_join("miter");
     for state in 0..ROWS * COLS {
         let (x, y) = (
             x0 + (state % COLS) as f64 * size,

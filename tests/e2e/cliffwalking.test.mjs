@@ -1,7 +1,10 @@
 // The CliffWalking lesson: three agents raced on the same seeds within a second without
 // freezing the page, the book's figure growing, each agent's greedy paths on its grid, the
 // guesses answered by the run (checked against the command line's greedy paths for the same
-// seeds), the epsilon control, slippery ground, the URL's settings and their notices.
+// seeds), the epsilon control, slippery ground, the URL's settings and their notices. The race
+// trains in Web Workers: it gives the command line's numbers, and with workers=0 (the main
+// thread, a slice per frame) the same pixels; no worker is left after the race, Reset or
+// leaving the lesson (the page's root element counts them in data-training-workers).
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { execFileSync } from 'node:child_process';
@@ -27,9 +30,10 @@ const canvasHash = (page, id) => page.evaluate((id) => {
 }, id);
 
 /**
- * Presses Train and resolves to `{ ms, longestFrame, midHash }`: the wall time until every run
- * has finished, the longest gap between two animation frames meanwhile, and the chart's
- * fingerprint part-way through.
+ * Presses Train and resolves to `{ ms, firstMs, longestFrame, midHash, mostWorkers }`: the wall
+ * time until every run has finished, the time until the first episodes are in (with workers,
+ * their start-up), the longest gap between two animation frames meanwhile, the chart's
+ * fingerprint part-way through, and the most workers alive at once.
  */
 async function train(page) {
   // The lesson comes in the second bundle, after the shell is ready: wait for its button.
@@ -47,6 +51,8 @@ async function train(page) {
     let last = performance.now();
     let longestFrame = 0;
     let midHash = null;
+    let mostWorkers = 0;
+    let firstMs = null;
     const t0 = performance.now();
     button.click();
     await new Promise((resolve) => {
@@ -54,13 +60,47 @@ async function train(page) {
         longestFrame = Math.max(longestFrame, t - last);
         last = t;
         if (midHash === null && Number(bar.value) > 0.3) midHash = hash();
+        mostWorkers = Math.max(mostWorkers, Number(document.documentElement.dataset.trainingWorkers ?? 0));
+        if (firstMs === null && Number(bar.value) > 0) firstMs = Math.max(0, t - t0);
         if (bar.dataset.finished === 'true') resolve();
         else requestAnimationFrame(tick);
       };
       requestAnimationFrame(tick);
     });
-    return { ms: performance.now() - t0, longestFrame, midHash };
+    return { ms: performance.now() - t0, firstMs, longestFrame, midHash, mostWorkers };
   });
+}
+
+const liveWorkers = (page) => page.evaluate(() => Number(document.documentElement.dataset.trainingWorkers ?? 0));
+
+/** Waits until no training worker is alive (a worker ends when its last run has reported). */
+const noWorkerLeft = (page) => page.waitForFunction(() => Number(document.documentElement.dataset.trainingWorkers ?? 0) === 0, null, { timeout: 5_000 });
+
+/**
+ * What a finished race shows: the status line, the chart's and each grid's pixels (once two
+ * looks 100 ms apart agree: the canvases draw after the page's last update), the captions.
+ */
+async function raceResult(page) {
+  const ids = ['cliff-chart', 'cliff-grid-q', 'cliff-grid-sarsa', 'cliff-grid-expected'];
+  const look = () => page.evaluate((ids) => ids.map((id) => {
+    const c = document.getElementById(id);
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let h = 0;
+    for (let i = 0; i < d.length; i += 7) h = (h * 31 + d[i]) >>> 0;
+    return h;
+  }), ids);
+  let hashes = await look();
+  for (let i = 0; i < 20; i += 1) {
+    await page.waitForTimeout(100);
+    const again = await look();
+    if (again.join() === hashes.join()) break;
+    hashes = again;
+  }
+  return {
+    status: await page.locator('#cliff-status').innerText(),
+    hashes,
+    captions: await page.locator('.cliff-grid > figcaption').allInnerTexts(),
+  };
 }
 
 /** The RGB of the pixel at the centre of `state`'s cell on a 4 x 12 grid canvas. */
@@ -102,6 +142,9 @@ function majority(kinds) {
   return { kind: order[best], count: counts[best] };
 }
 
+/** Each agent's place on the page, by the command line's name for it. */
+const TD_INDEX = { q: 0, sarsa: 1, 'expected-sarsa': 2 };
+
 const DESCRIBE = {
   edge: "along the cliff's edge",
   middle: 'one row away from the cliff',
@@ -115,9 +158,13 @@ test('three agents x 20 seeds race within a second without freezing the page', a
     assert.match(await page.locator('#cliff-status').innerText(),
       /^Ready: 3 agents x 20 seeds, 500 episodes each, epsilon 0.1, alpha 0.5, gamma 1, firm ground\./);
     const before = await canvasHash(page, 'cliff-chart');
-    const { ms, longestFrame, midHash } = await train(page);
-    speedTarget(t, 'CliffWalking race, 3 agents x 20 seeds x 500 episodes, wall time', ms, { target: 1000, sanity: 10_000, unit: 'ms' });
-    speedTarget(t, 'CliffWalking race, longest frame while racing', longestFrame, { target: 50, sanity: 500, unit: 'ms' });
+    assert.match(await page.locator('#cliff-backend').innerText(), /^Training runs in Web Workers/);
+    const { ms, longestFrame, midHash, mostWorkers } = await train(page);
+    speedTarget(t, 'CliffWalking race in workers, 3 agents x 20 seeds x 500 episodes, wall time', ms, { target: 1000, sanity: 10_000, unit: 'ms' });
+    speedTarget(t, 'CliffWalking race in workers, longest frame while racing', longestFrame, { target: 50, sanity: 500, unit: 'ms' });
+    t.diagnostic(`workers alive at once: ${mostWorkers}`);
+    assert.ok(mostWorkers >= 1, 'the race did not train in workers');
+    await noWorkerLeft(page);
     // Redraws are throttled while racing, so a very fast race may not redraw half-way.
     t.diagnostic(`the chart redrew half-way through the race: ${midHash !== before}`);
     assert.notEqual(await canvasHash(page, 'cliff-chart'), before, 'the chart did not change');
@@ -137,6 +184,87 @@ test('three agents x 20 seeds race within a second without freezing the page', a
     assert.equal(await page.getByRole('button', { name: 'Train' }).isDisabled(), true);
     await screenshot('raced');
     assert.deepEqual(await seriousAxeViolations(page), []);
+  });
+});
+
+test('the race in workers gives the command line\'s numbers, and workers=0 the same pixels on the main thread', async (t) => {
+  const query = '?lesson=cliffwalking&seed=9&seeds=6&episodes=300&epsilon=0.05';
+  const results = [];
+  for (const workers of [true, false]) {
+    await withApp(t, `${query}${workers ? '' : '&workers=0'}`, async ({ page }) => {
+      await waitForApp(page);
+      const backendNote = await page.locator('#cliff-backend').innerText();
+      if (workers) assert.match(backendNote, /^Training runs in Web Workers/);
+      else assert.match(backendNote, /main thread, between frames, because the link says workers=0\./);
+      const { ms, longestFrame, mostWorkers } = await train(page);
+      t.diagnostic(`${workers ? 'workers' : 'workers=0'}: ${ms.toFixed(0)} ms, longest frame ${longestFrame.toFixed(1)} ms, workers at once ${mostWorkers}`);
+      assert.equal(mostWorkers > 0, workers, `workers alive at once: ${mostWorkers}`);
+      await noWorkerLeft(page);
+      results.push(await raceResult(page));
+    });
+  }
+  assert.deepEqual(results[0], results[1], 'the pool and the main thread drew different races');
+  // The status line's means, from the command line's runs: each episode's mean over the seeds
+  // in seed order, then the mean of the last 100 (as the page computes them, so the same floats).
+  const status = results[0].status;
+  for (const [algo, name] of [['q', 'Q-learning'], ['sarsa', 'SARSA'], ['expected-sarsa', 'Expected SARSA']]) {
+    const runs = cliRuns(algo, { seed: 9, runs: 6, epsilon: 0.05, episodes: 300 });
+    const means = runs[0].returns.map((_, e) => runs.reduce((sum, r) => sum + r.returns[e], 0) / runs.length);
+    const tail = means.slice(-100);
+    const cli = tail.reduce((a, b) => a + b, 0) / tail.length;
+    const shown = Number(status.match(new RegExp(`${name} (-?\\d+\\.\\d)`))[1]);
+    assert.ok(Math.abs(shown - cli) <= 0.05 + 1e-9, `${name}: the page shows ${shown}, the command line's runs give ${cli}`);
+    const { kind, count } = majority(runs.map((run) => kindOf(run.greedy_path, run.greedy_return !== null)));
+    assert.ok(results[0].captions[TD_INDEX[algo]].includes(`${count} `), `${results[0].captions[TD_INDEX[algo]]} vs the CLI's ${kind} x ${count}`);
+  }
+});
+
+test('timing: the race in workers against the main thread (workers=0), three races each', async (t) => {
+  const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+  for (const workers of [true, false]) {
+    const name = workers ? 'in workers' : 'on the main thread (workers=0)';
+    await withApp(t, `${LESSON}${workers ? '' : '&workers=0'}`, async ({ page }) => {
+      await waitForApp(page);
+      const races = [];
+      for (let i = 0; i < 3; i += 1) {
+        if (i > 0) await page.getByRole('button', { name: 'Reset' }).click();
+        races.push(await train(page));
+        await noWorkerLeft(page);
+      }
+      const line = races.map((r) => `${r.ms.toFixed(0)} ms (first episodes in after ${(r.firstMs ?? r.ms).toFixed(0)} ms, longest frame ${r.longestFrame.toFixed(1)} ms)`).join(', ');
+      console.log(`[perf] CliffWalking race ${name}, 3 agents x 20 seeds, three races (the first with cold workers): ${line}`);
+      t.diagnostic(line);
+      speedTarget(t, `CliffWalking race ${name}, median of three, wall time`, median(races.map((r) => r.ms)), { target: 1000, sanity: 10_000, unit: 'ms' });
+      speedTarget(t, `CliffWalking race ${name}, median of three, longest frame`, median(races.map((r) => r.longestFrame)), { target: 50, sanity: 500, unit: 'ms' });
+    });
+  }
+});
+
+test('no worker is left after Reset, new settings or leaving the lesson mid-race', async (t) => {
+  // A long race (100 seeds x 2000 episodes), stopped part-way each time.
+  await withApp(t, '?lesson=cliffwalking&seed=0&seeds=100&episodes=2000', async ({ page }) => {
+    await waitForApp(page);
+    const train = page.getByRole('button', { name: 'Train', exact: true });
+    const startRace = async () => {
+      await train.click();
+      await page.waitForFunction(() => Number(document.documentElement.dataset.trainingWorkers ?? 0) > 0, null, { timeout: 5_000 });
+    };
+    await startRace();
+    await page.getByRole('button', { name: 'Reset' }).click();
+    assert.equal(await liveWorkers(page), 0, 'Reset left a worker');
+    assert.match(await page.locator('#cliff-status').innerText(), /^Ready: /);
+    // Pause keeps the workers (paused, to go on where they are); new settings end them.
+    await startRace();
+    await page.getByRole('button', { name: 'Pause', exact: true }).click();
+    assert.ok(await liveWorkers(page) > 0, 'Pause ended the workers');
+    await page.getByLabel('Seeds per agent').fill('50');
+    await page.getByLabel('Seeds per agent').press('Tab');
+    await page.waitForFunction(() => new URL(location.href).searchParams.get('seeds') === '50');
+    assert.equal(await liveWorkers(page), 0, 'new settings left a worker');
+    await startRace();
+    await page.locator('nav.lesson-nav').getByRole('link', { name: 'Q-learning', exact: true }).click();
+    await page.waitForSelector('.cliff-walking', { state: 'detached' });
+    await noWorkerLeft(page);
   });
 });
 

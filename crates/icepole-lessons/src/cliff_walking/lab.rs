@@ -166,4 +166,28 @@ mod tests {
         lab.step();
         assert_eq!(lab.race().tally().episodes_done(), 1);
     }
+
+    /// Played in workers: the lab hands out every run and stops playing once the last one
+    /// has reported, a failed one included.
+    #[test]
+    fn played_in_workers_it_stops_when_the_last_run_reports() {
+        let mut lab = CliffLab::new(config());
+        assert!(lab.play());
+        let mut requests = Vec::new();
+        while let Some(r) = lab.next_request() {
+            requests.push(r);
+        }
+        let (failed, _) = requests.remove(0);
+        lab.fail(failed, "The worker stopped.".into());
+        for (index, request) in requests {
+            assert!(lab.is_playing());
+            for report in crate::jobs::job::run_to_end(&request) {
+                if let crate::jobs::report::JobReport::CliffRun(r) = report {
+                    lab.apply(index, r).unwrap();
+                }
+            }
+        }
+        assert!(lab.race().is_finished() && !lab.is_playing());
+        assert_eq!(lab.race().failures().len(), 1);
+    }
 }

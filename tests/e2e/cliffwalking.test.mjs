@@ -257,6 +257,8 @@ test('no worker is left after Reset, new settings or leaving the lesson mid-race
     await startRace();
     await page.getByRole('button', { name: 'Pause', exact: true }).click();
     assert.ok(await liveWorkers(page) > 0, 'Pause ended the workers');
+    // Step waits while the runs are in workers (this thread would first have to catch up).
+    assert.equal(await page.getByRole('button', { name: 'Step', exact: true }).isDisabled(), true);
     await page.getByLabel('Seeds per agent').fill('50');
     await page.getByLabel('Seeds per agent').press('Tab');
     await page.waitForFunction(() => new URL(location.href).searchParams.get('seeds') === '50');

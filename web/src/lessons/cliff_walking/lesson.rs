@@ -137,6 +137,7 @@ pub fn cliff_walking_lesson(props: &LessonProps) -> Html {
     let l = lab.borrow();
     let view = CliffView::of(&l, RaceConfig::clamps_episodes(&s));
     let (playing, finished) = (l.is_playing(), l.race().is_finished());
+    let in_workers = race_driver::in_workers(&driver);
     let prompt = *l.prompt();
     let known_episodes = l.race().tally().known_episodes();
     // Once every run is over, the script's last line prints each agent's mean: light it.
@@ -191,7 +192,7 @@ pub fn cliff_walking_lesson(props: &LessonProps) -> Html {
             { guesses([0, 1, 2].map(|i| prompt.guess_for(i)), prompt.is_locked(), &on_guess, view.answers.as_deref()) }
             <div class="widget cliff-widget">
                 <PlayControls label="Training" {playing} play_label="Train" {on_toggle}
-                    toggle_disabled={finished} on_step={Some(on_step)} step_disabled={playing || finished} {on_reset} />
+                    toggle_disabled={finished} on_step={Some(on_step)} step_disabled={playing || finished || in_workers} {on_reset} />
                 <label for="cliff-progress" class="progress-label">{ "Training progress" }</label>
                 <progress id="cliff-progress" max="1" value={view.progress.to_string()}
                     data-episodes={view.episodes_done.to_string()} data-finished={finished.to_string()}>

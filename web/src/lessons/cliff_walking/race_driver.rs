@@ -80,11 +80,15 @@ pub fn play(
         Backend::Workers { .. } => {
             let (lab_now, slot_now, drawn_at) = (lab.clone(), slot.clone(), Cell::new(0.0));
             let on_change: Rc<dyn Fn()> = Rc::new(move || {
-                let finished = lab_now.borrow().race().is_finished();
+                let (finished, playing) = {
+                    let lab = lab_now.borrow();
+                    (lab.race().is_finished(), lab.is_playing())
+                };
                 if finished {
                     // Every worker has ended its last run: let the pool go.
                     *slot_now.borrow_mut() = None;
-                } else if now_ms() - drawn_at.get() < REFRESH_MS {
+                } else if playing && now_ms() - drawn_at.get() < REFRESH_MS {
+                    // (A paused race's last reports always show.)
                     return;
                 }
                 drawn_at.set(now_ms());
@@ -99,6 +103,12 @@ pub fn play(
         }
     };
     *slot.borrow_mut() = Some(driver);
+}
+
+/// Whether the race's runs are in workers (playing or paused there). Step then waits: the
+/// page's own runs would first have to catch up with the workers', on this thread.
+pub fn in_workers(slot: &DriverSlot) -> bool {
+    matches!(*slot.borrow(), Some(RaceDriver::Pool(_)))
 }
 
 /// Pauses `lab`'s race: the frame loop ends, or the workers pause after their slice.

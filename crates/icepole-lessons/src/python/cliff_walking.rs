@@ -7,6 +7,7 @@ use icepole::agents::dqn::PythonFloat;
 use icepole::env::cliff_walking::START;
 
 use super::script::{Tag, float, python_bool, python_number};
+use super::seeds::Seeds;
 use crate::cliff_walking::race_config::RaceConfig;
 use crate::cliff_walking::run::CliffRun;
 use crate::cliff_walking::tally::{Tally, greedy_walk};
@@ -15,36 +16,11 @@ use crate::cliff_walking::view::{SETTLED, recent_means};
 /// The episodes at the end of each run whose sums the script prints one by one.
 const LAST_EPISODES: usize = 5;
 
-/// The seeds of `config` as a Python expression: `range(0, 20)`, or the list itself when the
-/// seeds wrap round past `2**64 - 1` to 0 (as the page's do).
-fn seeds_expression(config: &RaceConfig) -> String {
-    let first = config.first_seed;
-    match first.checked_add(config.seeds as u64) {
-        Some(end) => format!("range({first}, {end})"),
-        None if first.checked_add(config.seeds as u64 - 1).is_some() => {
-            format!("range({first}, 2**64)")
-        }
-        None => {
-            let seeds: Vec<String> = seeds(config).iter().map(u64::to_string).collect();
-            format!("[{}]", seeds.join(", "))
-        }
-    }
-}
-
-/// The seeds every agent runs, in order.
-fn seeds(config: &RaceConfig) -> Vec<u64> {
-    (0..config.seeds)
-        .map(|k| config.first_seed.wrapping_add(k as u64))
-        .collect()
-}
-
-/// The seeds in words: `7`, or `0 to 19`.
-fn seeds_text(config: &RaceConfig) -> String {
-    let list = seeds(config);
-    match (list.first(), list.last()) {
-        (Some(a), Some(b)) if a != b => format!("{a} to {b}"),
-        (Some(a), _) => a.to_string(),
-        _ => String::new(),
+/// The seeds every agent runs.
+fn seeds(config: &RaceConfig) -> Seeds {
+    Seeds {
+        first: config.first_seed,
+        count: config.seeds as u64,
     }
 }
 
@@ -53,12 +29,12 @@ fn seeds_text(config: &RaceConfig) -> String {
 pub fn values(config: &RaceConfig) -> Vec<(&'static str, String)> {
     vec![
         ("EPISODES", config.episodes.to_string()),
-        ("SEED_TEXT", seeds_text(config)),
+        ("SEED_TEXT", seeds(config).text()),
         ("EPSILON", float(config.epsilon)),
         ("ALPHA", float(config.alpha)),
         ("GAMMA", float(config.gamma)),
         ("SLIPPERY", python_bool(config.slippery).to_string()),
-        ("SEEDS", seeds_expression(config)),
+        ("SEEDS", seeds(config).expression()),
     ]
 }
 
@@ -66,7 +42,7 @@ pub fn values(config: &RaceConfig) -> Vec<(&'static str, String)> {
 /// `icepole-cliffwalking-firm-epsilon-0.1-alpha-0.5-gamma-1-500-episodes-seeds-0-19.py`.
 pub fn file_name(config: &RaceConfig) -> String {
     let ground = if config.slippery { "slippery" } else { "firm" };
-    let seeds = seeds_text(config).replace(" to ", "-");
+    let seeds = seeds(config).text().replace(" to ", "-");
     format!(
         "icepole-cliffwalking-{ground}-epsilon-{}-alpha-{}-gamma-{}-{}-episodes-seeds-{seeds}.py",
         config.epsilon, config.alpha, config.gamma, config.episodes
@@ -212,7 +188,7 @@ mod tests {
         assert!(text.contains("EPSILON = 0.25\n") && text.contains("SLIPPERY = True\n"));
         let last = config(u64::MAX, 1, 10, 0.1, false);
         assert_eq!(
-            seeds_expression(&last),
+            seeds(&last).expression(),
             "range(18446744073709551615, 2**64)"
         );
         assert!(file_name(&last).ends_with("-10-episodes-seeds-18446744073709551615.py"));

@@ -15,7 +15,9 @@ pub mod frozen_lake;
 pub mod mdp;
 pub mod planning;
 pub mod q_learning;
+pub mod q_learning_compare;
 pub mod script;
+pub mod seeds;
 pub mod templates;
 
 pub use script::{Line, Script, Tag};

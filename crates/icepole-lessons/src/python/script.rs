@@ -29,6 +29,8 @@ pub enum Tag {
     SarsaTarget,
     /// Expected SARSA's target: the next state's mean value under the epsilon-greedy policy.
     ExpectedSarsaTarget,
+    /// One whole run of several, from its seed to its last episode.
+    Run,
 }
 
 /// One line of a script.
@@ -115,6 +117,7 @@ impl Tag {
             "q_learning_target" => Tag::QLearningTarget,
             "sarsa_target" => Tag::SarsaTarget,
             "expected_sarsa_target" => Tag::ExpectedSarsaTarget,
+            "run" => Tag::Run,
             _ => return None,
         })
     }

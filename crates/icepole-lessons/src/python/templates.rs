@@ -34,6 +34,9 @@ pub const FROZEN_LAKE: Template = template!("frozen_lake.py");
 /// The Q-learning lesson's run.
 pub const Q_LEARNING: Template = template!("q_learning.py");
 
+/// The Q-learning lesson's comparison: several seeds, slippery and firm ice side by side.
+pub const Q_LEARNING_COMPARE: Template = template!("q_learning_compare.py");
+
 /// The CartPole lesson's random agent.
 pub const CART_POLE: Template = template!("cart_pole.py");
 

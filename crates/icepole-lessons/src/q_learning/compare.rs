@@ -12,6 +12,9 @@ use crate::settings::Settings;
 /// Most seeds per side.
 pub const MAX_SEEDS: u32 = 20;
 
+/// The sides' names, slippery first, as the page titles their charts.
+pub const SIDE_NAMES: [&str; 2] = ["Slippery ice", "Firm ice"];
+
 /// The results of one side (slippery or firm).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct Side {
@@ -24,15 +27,35 @@ pub struct Side {
 }
 
 impl Side {
+    /// The runs' mean goal count in the last tenth, once a run has finished.
+    pub fn mean_last_tenth(&self) -> Option<f64> {
+        let n = self.last_tenth.len();
+        (n > 0).then(|| self.last_tenth.iter().sum::<usize>() as f64 / n as f64)
+    }
+
     /// A sentence on the side's results so far.
     pub fn describe(&self, name: &str) -> String {
-        if self.last_tenth.is_empty() {
-            return format!("{name}: not run yet.");
+        match self.mean_last_tenth() {
+            Some(mean) => format!(
+                "{name}: {} runs, on average {mean:.1} goals in the last tenth of each run.",
+                self.last_tenth.len()
+            ),
+            None => format!("{name}: not run yet."),
         }
-        let n = self.last_tenth.len();
-        let mean = self.last_tenth.iter().sum::<usize>() as f64 / n as f64;
-        format!("{name}: {n} runs, on average {mean:.1} goals in the last tenth of each run.")
     }
+}
+
+/// Where one run of the comparison is, for the code panel to light the line running it.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RunState {
+    /// Whether its ice is slippery.
+    pub slippery: bool,
+    /// Its seed.
+    pub seed: u64,
+    /// Finished episodes over all episodes, in `[0, 1]`.
+    pub progress: f64,
+    /// Its goals in the last tenth, once it has finished.
+    pub last_tenth: Option<usize>,
 }
 
 /// One run of the comparison and where it is.
@@ -49,6 +72,8 @@ pub struct Comparison {
     /// The slippery runs, then the firm ones, each side in seed order.
     runs: Vec<CompareRun>,
     handed_out: usize,
+    /// The run the last report was about: several run at once, the panel follows the newest.
+    latest: Option<usize>,
 }
 
 impl Comparison {
@@ -69,6 +94,7 @@ impl Comparison {
         Comparison {
             runs,
             handed_out: 0,
+            latest: None,
         }
     }
 
@@ -96,6 +122,7 @@ impl Comparison {
         if let Some(summary) = report.done {
             run.result = Some(Ok(summary));
         }
+        self.latest = Some(index);
         Ok(())
     }
 
@@ -106,6 +133,20 @@ impl Comparison {
             run.result = Some(Err(why));
             run.progress = 1.0;
         }
+    }
+
+    /// Where the run the last report was about is, if a report has come.
+    pub fn latest(&self) -> Option<RunState> {
+        let run = self.runs.get(self.latest?)?;
+        Some(RunState {
+            slippery: run.spec.slippery,
+            seed: run.spec.seed,
+            progress: run.progress,
+            last_tenth: match &run.result {
+                Some(Ok(summary)) => Some(summary.last_tenth),
+                _ => None,
+            },
+        })
     }
 
     /// Finished work over all work, in `[0, 1]`.

@@ -14,10 +14,11 @@ use icepole_lessons::cliff_walking::RaceConfig;
 use icepole_lessons::dqn::params::Recipe;
 use icepole_lessons::planning::Problem;
 use icepole_lessons::python::templates::{
-    CART_POLE, CLIFF_WALKING, DQN, FROZEN_LAKE, MDP, PLANNING, Q_LEARNING,
+    CART_POLE, CLIFF_WALKING, DQN, FROZEN_LAKE, MDP, PLANNING, Q_LEARNING, Q_LEARNING_COMPARE,
 };
 use icepole_lessons::python::{
     Script, cart_pole, cliff_walking, dqn, frozen_lake, mdp, planning, q_learning,
+    q_learning_compare,
 };
 use icepole_lessons::settings::{Lesson, MapChoice, PlanMethod, Settings};
 
@@ -116,6 +117,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let script = Script::fill(Q_LEARNING.text, &q_learning::values(map, &settings))?.text();
         write(&dir, &case, &script, Some(&expected))?;
     }
+    compare_cases(&dir, &lakes)?;
     for seed in [0, 7, u64::MAX] {
         let case = format!("cartpole-{seed}");
         let script = Script::fill(CART_POLE.text, &cart_pole::values(seed, 20))?.text();
@@ -144,6 +146,44 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     planning_cases(&dir)?;
     cliff_walking_cases(&dir)?;
     println!("wrote the exports to {}", dir.display());
+    Ok(())
+}
+
+/// The Q-learning comparison: both sides over a few seeds, on each kind of lake, with other
+/// hyperparameters, and with seeds that wrap round past the largest.
+fn compare_cases(dir: &Path, lakes: &[(&str, Map)]) -> Result<(), Box<dyn std::error::Error>> {
+    let cases = [
+        // (lake, first seed, seeds per side, alpha, gamma, episodes)
+        ("4x4", 0, 3, 0.1, 0.95, 1000),
+        ("8x8", 4, 2, 0.1, 0.95, 400),
+        ("custom", 9, 3, 0.5, 0.9, 300),
+        ("random", 2, 2, 0.2, 0.99, 250),
+        ("4x4", u64::MAX, 2, 0.1, 0.95, 200),
+    ];
+    for (name, seed, seeds, alpha, gamma, episodes) in cases {
+        let map = &lakes
+            .iter()
+            .find(|(n, _)| *n == name)
+            .ok_or("no such lake")?
+            .1;
+        let settings = Settings {
+            seed,
+            alpha,
+            gamma,
+            episodes,
+            ..Settings::default()
+        };
+        let values = q_learning_compare::values(map, &settings, seeds);
+        let script = Script::fill(Q_LEARNING_COMPARE.text, &values)?.text();
+        let expected =
+            q_learning_compare::output(map, &settings, seeds).ok_or("settings not trainable")?;
+        write(
+            dir,
+            &format!("qlearning-compare-{name}-{seed}"),
+            &script,
+            Some(&expected),
+        )?;
+    }
     Ok(())
 }
 

@@ -90,3 +90,44 @@ test('DQN: the panel is the recipe on screen, the learner\'s own settings includ
     assert.doesNotMatch((await readFile(await download.path())).toString(), /# @|\{\{/);
   });
 });
+
+/** Records every text the panel's status line shows from now on. */
+const recordStatus = (page, id) => page.evaluate((id) => {
+  const status = document.querySelector(`#${id} .code-values`);
+  window.seenStatus = [status.textContent];
+  new MutationObserver(() => window.seenStatus.push(status.textContent))
+    .observe(status, { childList: true, characterData: true, subtree: true });
+}, id);
+
+test('Q-learning comparison: each run is lit as its seed trains, then both sides\' means', async (t) => {
+  await withApp(t, '?lesson=qlearning&seed=1&episodes=1000', async ({ page }) => {
+    await waitForApp(page);
+    await page.getByLabel('Seeds per side').fill('2');
+    await page.getByLabel('Seeds per side').press('Tab');
+    await openPanel(page, 'compare-code');
+    assert.match(await page.locator('#compare-code .code-values').innerText(), /Press Compare/);
+    await recordStatus(page, 'compare-code');
+    await page.getByRole('button', { name: 'Compare' }).click();
+    await page.waitForFunction(() => /Firm ice: 2 runs/.test(document.querySelector('.compare').textContent), null, { timeout: 20_000 });
+    const seen = await page.evaluate(() => window.seenStatus);
+    assert.ok(seen.some((s) => /name = "(Slippery|Firm) ice", seed = [12], (episodes run = \d+ of 1000|goals in the last tenth = \d+)/.test(s)),
+      seen.join('\n'));
+    assert.match(await page.locator('#compare-code .code-line.active').innerText(), /goals in the last tenth of each run/);
+    // The means the panel shows are the ones under the charts.
+    const values = await page.locator('#compare-code .code-values').innerText();
+    const text = await page.locator('.compare .side-by-side').innerText();
+    for (const side of ['Slippery ice', 'Firm ice']) {
+      const mean = text.match(new RegExp(`${side}: 2 runs, on average ([\\d.]+) goals`))[1];
+      assert.match(values, new RegExp(`mean for ${side} = ${mean.replace('.', '\\.')}\\b`), values);
+    }
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator('#compare-code').getByRole('button', { name: 'Download as Python' }).click(),
+    ]);
+    assert.equal(download.suggestedFilename(), 'icepole-qlearning-compare-seeds-1-2.py');
+    const script = (await readFile(await download.path())).toString();
+    assert.match(script, /^EPISODES = 1000\nSEEDS = range\(1, 3\)\n/m);
+    assert.doesNotMatch(script, /# @|\{\{/, 'the template markers are gone');
+    assert.deepEqual(await seriousAxeViolations(page), []);
+  });
+});

@@ -1,14 +1,17 @@
 //! Several seeds at once, slippery and firm ice side by side: the model's [`Comparison`] hands
 //! its runs to a pool of workers (or, where there are none, to the main thread between
 //! frames), with a progress bar, then each side's mean moving average is drawn inside its
-//! one-deviation band. New settings or leaving the lesson cancel a comparison under way.
+//! one-deviation band. New settings or leaving the lesson cancel a comparison under way. Its
+//! code panel lights the run the newest report was about, then the sides' means.
 
 use std::cell::RefCell;
 use std::rc::Rc;
 
 use icepole_lessons::jobs::report::{JobReport, q_learning_message};
 use icepole_lessons::jobs::request::JobRequest;
-use icepole_lessons::q_learning::compare::{Comparison, MAX_SEEDS};
+use icepole_lessons::python::q_learning_compare;
+use icepole_lessons::python::templates::Q_LEARNING_COMPARE;
+use icepole_lessons::q_learning::compare::{Comparison, MAX_SEEDS, SIDE_NAMES};
 use icepole_lessons::settings::Settings;
 use icepole_lessons::stats::mean_band;
 use web_sys::{HtmlCanvasElement, HtmlInputElement};
@@ -19,6 +22,7 @@ use crate::platform::media;
 use crate::platform::workers::backend;
 use crate::platform::workers::pool::{Pool, RunList};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
+use crate::widgets::code_panel::CodePanel;
 
 impl RunList for Comparison {
     fn next_request(&mut self) -> Option<(usize, JobRequest)> {
@@ -123,9 +127,14 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
         .filter(|j| j.is_finished())
         .map(|j| j.sides())
         .unwrap_or_default();
+    let (active, live) = job.as_ref().map_or((None, Vec::new()), |j| {
+        q_learning_compare::lit(j, props.settings.episodes)
+    });
     let dark = media::prefers_dark();
     let episodes = props.settings.episodes as usize;
-    let chart = |index: usize, title: &'static str| {
+    let (map, _) = props.settings.map.build_or_default(props.settings.seed);
+    let chart = |index: usize| {
+        let title = SIDE_NAMES[index];
         let side = result[index].clone();
         let caption = format!("{title}: mean of {} seeds", side.averages.len());
         let label = side.describe(title);
@@ -160,9 +169,13 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
                 <p class="error" role="alert">{ format!("A run could not finish: {e}") }</p>
             }
             <div class="side-by-side">
-                { chart(0, "Slippery ice") }
-                { chart(1, "Firm ice") }
+                { chart(0) }
+                { chart(1) }
             </div>
+            <CodePanel id="compare-code" template={Q_LEARNING_COMPARE}
+                values={q_learning_compare::values(&map, &props.settings, *seeds)}
+                {active} {live} idle="Press Compare to see each run's line as its seed trains."
+                file_name={q_learning_compare::file_name(&props.settings, *seeds)} />
         </section>
     }
 }

@@ -141,7 +141,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for recipe in Recipe::ALL {
         let case = format!("dqn-{}", recipe.id());
         let values = dqn::values(&recipe.config(), recipe.id(), 5);
-        write(&dir, &case, &Script::fill(DQN.text, &values)?.text(), None)?;
+        write(&dir, &case, &Script::fill(&DQN.source(), &values)?.text(), None)?;
     }
     planning_cases(&dir)?;
     cliff_walking_cases(&dir)?;

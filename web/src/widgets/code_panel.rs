@@ -2,25 +2,47 @@
 //! Gymnasium API, with the line the widget has just run lit and the values it touched written
 //! out, and a button that downloads the script for the settings on screen. The script's
 //! template is fetched from beside the app the first time the panel is opened, so a learner
-//! who never opens it never downloads it.
+//! who never opens it never downloads it; so is the part it takes in, if it has one.
 
-use icepole_lessons::python::templates::Template;
+use icepole_lessons::python::templates::{Template, take_in};
 use icepole_lessons::python::{Script, Tag};
 use yew::html::IntoPropValue;
 use yew::prelude::*;
 
 use crate::platform::{fetch, files};
 
-/// Where the panel fetches its template: a [`Template`]'s path alone. A `template={...}`
-/// prop takes a [`Template`] and keeps only this, so that no template's text is linked into the
-/// page's bundle (holding the whole `Template` in the props kept its text in the wasm).
+/// Where the panel fetches its template: a [`Template`]'s path alone, and its part's key and
+/// path. A `template={...}` prop takes a [`Template`] and keeps only these, so that no
+/// template's text is linked into the page's bundle (holding the whole `Template` in the props
+/// kept its text in the wasm).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct TemplatePath(pub &'static str);
+pub struct TemplatePath(pub &'static str, pub Option<(&'static str, &'static str)>);
 
 impl IntoPropValue<TemplatePath> for Template {
     fn into_prop_value(self) -> TemplatePath {
-        TemplatePath(self.path)
+        TemplatePath(self.path, self.part.map(|(key, part)| (key, part.path)))
     }
+}
+
+/// The template's whole text if it and its part have been fetched already.
+fn cached(template: TemplatePath) -> Option<String> {
+    let text = fetch::cached(template.0)?;
+    match template.1 {
+        Some((key, path)) => Some(take_in(&text, key, &fetch::cached(path)?)),
+        None => Some(text),
+    }
+}
+
+/// Fetches the template, then its part, and hands `done` the whole text or why it could not.
+fn fetch_whole(template: TemplatePath, done: impl FnOnce(Result<String, String>) + 'static) {
+    fetch::text(template.0, move |text| match (text, template.1) {
+        (Ok(text), Some((key, path))) => {
+            fetch::text(path, move |part| {
+                done(part.map(|part| take_in(&text, key, &part)))
+            });
+        }
+        (text, _) => done(text),
+    });
 }
 
 /// Properties of [`CodePanel`].
@@ -48,13 +70,13 @@ pub struct CodePanelProps {
 /// The panel, folded until the learner opens it.
 #[function_component(CodePanel)]
 pub fn code_panel(props: &CodePanelProps) -> Html {
-    let template = use_state(|| fetch::cached(props.template.0).map(Ok));
+    let template = use_state(|| cached(props.template).map(Ok));
     let on_open = {
-        let (template, path) = (template.clone(), props.template.0);
+        let (template, path) = (template.clone(), props.template);
         Callback::from(move |_: MouseEvent| {
             if template.is_none() {
                 let template = template.clone();
-                fetch::text(path, move |text| template.set(Some(text)));
+                fetch_whole(path, move |text| template.set(Some(text)));
             }
         })
     };

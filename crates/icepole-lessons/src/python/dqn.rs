@@ -11,8 +11,8 @@ use super::script::{Tag, float, python_bool};
 use crate::dqn::mirror::DqnMirror;
 use crate::stats::trailing_mean;
 
-/// The settings block: one constant per choice the recipe makes.
-fn settings(c: &DqnConfig, seed: u64) -> String {
+/// The recipe's settings: one constant per choice it makes, a line each.
+fn constants(c: &DqnConfig) -> String {
     let hidden: Vec<String> = c.hidden.iter().map(ToString::to_string).collect();
     let (every, learning_starts) = match c.train {
         TrainSchedule::AfterEachEpisode => (0, 0),
@@ -43,8 +43,7 @@ fn settings(c: &DqnConfig, seed: u64) -> String {
         LossKind::Huber { delta } => ("\"huber\"", delta),
     };
     format!(
-        "SEED = {seed}
-HIDDEN = [{hidden}]
+        "HIDDEN = [{hidden}]
 EPISODES = {episodes}
 MAX_EPISODE_STEPS = {max_steps}  # CartPole-v0
 GAMMA = {gamma}
@@ -90,8 +89,25 @@ SOLVE_WINDOW = {solve_window}",
 pub fn values(config: &DqnConfig, recipe: &str, seed: u64) -> Vec<(&'static str, String)> {
     vec![
         ("RECIPE", recipe.to_string()),
-        ("SETTINGS", settings(config, seed)),
+        ("SETTINGS", format!("SEED = {seed}\n{}", constants(config))),
     ]
+}
+
+/// The recipe's settings as the keyword arguments of `dict(...)`, indented for the seeds
+/// script's table of recipes: `KEY = value  # why` becomes `KEY=value,  # why`.
+pub fn keywords(config: &DqnConfig) -> String {
+    let mut out = Vec::new();
+    for line in constants(config).lines() {
+        let (code, why) = line.split_once("  # ").unwrap_or((line, ""));
+        let (key, value) = code.split_once(" = ").unwrap_or((code, ""));
+        let why = if why.is_empty() {
+            String::new()
+        } else {
+            format!("  # {why}")
+        };
+        out.push(format!("        {key}={value},{why}"));
+    }
+    out.join("\n")
 }
 
 /// The line the code panel lights for `run` and the values it touched, as the page last
@@ -138,7 +154,7 @@ mod tests {
     #[test]
     fn every_setting_is_written_from_the_config() {
         let fill = |c: &DqnConfig, seed| {
-            Script::fill(DQN.text, &values(c, "test", seed))
+            Script::fill(&DQN.source(), &values(c, "test", seed))
                 .unwrap()
                 .text()
         };

@@ -14,10 +14,11 @@ use icepole_lessons::cliff_walking::RaceConfig;
 use icepole_lessons::dqn::params::Recipe;
 use icepole_lessons::planning::Problem;
 use icepole_lessons::python::templates::{
-    CART_POLE, CLIFF_WALKING, DQN, FROZEN_LAKE, MDP, PLANNING, Q_LEARNING, Q_LEARNING_COMPARE,
+    CART_POLE, CLIFF_WALKING, DQN, DQN_SEEDS, FROZEN_LAKE, MDP, PLANNING, Q_LEARNING,
+    Q_LEARNING_COMPARE,
 };
 use icepole_lessons::python::{
-    Script, cart_pole, cliff_walking, dqn, frozen_lake, mdp, planning, q_learning,
+    Script, cart_pole, cliff_walking, dqn, dqn_seeds, frozen_lake, mdp, planning, q_learning,
     q_learning_compare,
 };
 use icepole_lessons::settings::{Lesson, MapChoice, PlanMethod, Settings};
@@ -141,8 +142,16 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for recipe in Recipe::ALL {
         let case = format!("dqn-{}", recipe.id());
         let values = dqn::values(&recipe.config(), recipe.id(), 5);
-        write(&dir, &case, &Script::fill(&DQN.source(), &values)?.text(), None)?;
+        write(
+            &dir,
+            &case,
+            &Script::fill(&DQN.source(), &values)?.text(),
+            None,
+        )?;
     }
+    let seeds = dqn_seeds::values(&Default::default(), 0, 10);
+    let script = Script::fill(&DQN_SEEDS.source(), &seeds)?.text();
+    write(&dir, "dqn-seeds", &script, None)?;
     planning_cases(&dir)?;
     cliff_walking_cases(&dir)?;
     println!("wrote the exports to {}", dir.display());

@@ -11,6 +11,7 @@
 pub mod cart_pole;
 pub mod cliff_walking;
 pub mod dqn;
+pub mod dqn_seeds;
 pub mod frozen_lake;
 pub mod mdp;
 pub mod planning;

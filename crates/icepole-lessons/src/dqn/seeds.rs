@@ -105,6 +105,8 @@ pub struct SeedRuns {
     /// lesson's, so the longer runs start early and the short ones fill the gaps.
     order: Vec<usize>,
     handed_out: usize,
+    /// The run that ended last: the code panel lights the seed that has just landed.
+    landed: Option<usize>,
 }
 
 impl SeedRuns {
@@ -135,6 +137,7 @@ impl SeedRuns {
             runs,
             order,
             handed_out: 0,
+            landed: None,
         })
     }
 
@@ -164,6 +167,7 @@ impl SeedRuns {
         run.lengths.extend(report.lengths);
         if let Some(end) = report.end {
             run.state = RunState::Done(end);
+            self.landed = Some(index);
         }
         Ok(())
     }
@@ -172,7 +176,13 @@ impl SeedRuns {
     pub fn fail(&mut self, index: usize, why: String) {
         if let Some(run) = self.runs.get_mut(index) {
             run.state = RunState::Done(SeedEnd::Failed { why });
+            self.landed = Some(index);
         }
+    }
+
+    /// The run that ended last, if one has.
+    pub fn landed(&self) -> Option<&SeedRun> {
+        self.runs.get(self.landed?)
     }
 
     /// Every run, the lesson's recipe's seeds first.

@@ -131,3 +131,35 @@ test('Q-learning comparison: each run is lit as its seed trains, then both sides
     assert.deepEqual(await seriousAxeViolations(page), []);
   });
 });
+
+test('DQN seeds: the seeds\' script lights each seed as it lands, with its solved-after', async (t) => {
+  await withApp(t, '?lesson=dqn&seed=4&dqn_episodes=30', async ({ page }) => {
+    await waitForApp(page);
+    await page.locator('#seeds-count').fill('1');
+    await page.locator('#seeds-count').press('Tab');
+    await openPanel(page, 'seeds-code');
+    assert.match(await page.locator('#seeds-code .code-values').innerText(), /Train the seeds/);
+    const code = await page.locator('#seeds-code pre.code').innerText();
+    assert.match(code, /same recipe in law, not in bits/);
+    assert.match(code, /def train\(seed, log\):/, 'the one-run script\'s train() is taken in');
+    assert.equal(code.match(/ {8}EPISODES=30,/g).length, 2, 'both recipes run the learner\'s episodes');
+    await page.getByRole('button', { name: 'Train 1 seeds of each recipe', exact: true }).click();
+    await page.waitForSelector('.dqn-seeds[data-phase="done"]', { timeout: 120_000 });
+    assert.match(await page.locator('#seeds-code .code-line.active').innerText(), /after = train\(seed, log=/);
+    // The seed lit is one the page has finished, with the page's verdict.
+    const values = await page.locator('#seeds-code .code-values').innerText();
+    const [, recipe, after] = values.match(/name = "(lesson|improved)", seed = 4, after = (None|\d+)/) ?? [];
+    assert.ok(recipe, values);
+    const results = await page.locator('.dqn-seeds').getAttribute('data-results');
+    assert.match(results, new RegExp(`${recipe}:4:${after === 'None' ? 'none' : after}:`), results);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator('#seeds-code').getByRole('button', { name: 'Download as Python' }).click(),
+    ]);
+    assert.equal(download.suggestedFilename(), 'icepole-dqn-seeds-4.py');
+    const script = (await readFile(await download.path())).toString();
+    assert.match(script, /^SEEDS = range\(4, 5\)$/m);
+    assert.doesNotMatch(script, /# @|\{\{/, 'the template markers are gone');
+    assert.deepEqual(await seriousAxeViolations(page), []);
+  });
+});

@@ -2,7 +2,8 @@
 //! lesson's recipe and the improved one train that many seeds each, from the lesson's seed on,
 //! spread over the workers the browser allows. Small multiples of the survival curves fill in
 //! live, each seed's result shows as it lands, and the tally says how each recipe did. Pause,
-//! resume and cancel at any moment; new settings, or leaving the lesson, cancel.
+//! resume and cancel at any moment; new settings, or leaving the lesson, cancel. Its code
+//! panel, the PyTorch script for these seeds, lights each seed as it lands.
 //!
 //! A hook and a view of the DQN lesson rather than a component of its own: a component costs
 //! the page's first download another copy of Yew's lifecycle code.
@@ -17,6 +18,8 @@ use icepole_lessons::dqn::seeds::{DEFAULT_SEEDS, RunState, SeedRuns};
 use icepole_lessons::dqn::seeds_prediction;
 use icepole_lessons::jobs::report::{JobReport, dqn_message};
 use icepole_lessons::jobs::request::JobRequest;
+use icepole_lessons::python::dqn_seeds;
+use icepole_lessons::python::templates::DQN_SEEDS;
 use icepole_lessons::settings::Settings;
 use web_sys::{HtmlCanvasElement, HtmlInputElement};
 use yew::prelude::*;
@@ -29,6 +32,7 @@ use crate::platform::media;
 use crate::platform::workers::backend;
 use crate::platform::workers::pool::{Pool, RunList};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
+use crate::widgets::code_panel::CodePanel;
 use crate::widgets::lesson_text::LessonText;
 use crate::widgets::prediction::prediction_view;
 
@@ -226,6 +230,7 @@ impl SeedsHandle {
             Phase::Cancelled => "Cancelled: no seed trains any more. ".into(),
         } + &runs.map(SeedRuns::tally_sentence).unwrap_or_default();
         let phase_id = ["idle", "running", "paused", "done", "cancelled"][w.phase as usize];
+        let (active, live) = runs.map_or((None, Vec::new()), dqn_seeds::lit);
         html! {
             <section class="widget dqn-seeds" aria-labelledby="seeds-title" data-phase={phase_id}
                 data-results={runs.map(results_attribute).unwrap_or_default()}>
@@ -253,6 +258,10 @@ impl SeedsHandle {
                 <p class="status" id="seeds-status" role="status">{ status }</p>
                 { grid(runs, Recipe::Lesson, s, w.version, columns) }
                 { grid(runs, Recipe::Improved, s, w.version, columns) }
+                <CodePanel id="seeds-code" template={DQN_SEEDS}
+                    values={dqn_seeds::values(&s.dqn, s.seed, w.count)} {active} {live}
+                    idle="Train the seeds to see each one's line as it lands."
+                    file_name={dqn_seeds::file_name(s.seed, w.count)} />
             </section>
         }
     }

@@ -14,12 +14,12 @@ use icepole_lessons::cliff_walking::RaceConfig;
 use icepole_lessons::dqn::params::Recipe;
 use icepole_lessons::planning::Problem;
 use icepole_lessons::python::templates::{
-    CART_POLE, CLIFF_WALKING, DQN, DQN_SEEDS, FROZEN_LAKE, MDP, PLANNING, Q_LEARNING,
-    Q_LEARNING_COMPARE,
+    CART_POLE, CART_POLE_PUSHES, CART_POLE_TABLE, CLIFF_WALKING, DQN, DQN_SEEDS, FROZEN_LAKE, MDP,
+    PLANNING, Q_LEARNING, Q_LEARNING_COMPARE,
 };
 use icepole_lessons::python::{
-    Script, cart_pole, cliff_walking, dqn, dqn_seeds, frozen_lake, mdp, planning, q_learning,
-    q_learning_compare,
+    Script, cart_pole, cart_pole_pushes, cart_pole_table, cliff_walking, dqn, dqn_seeds,
+    frozen_lake, mdp, planning, q_learning, q_learning_compare,
 };
 use icepole_lessons::settings::{Lesson, MapChoice, PlanMethod, Settings};
 
@@ -119,6 +119,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         write(&dir, &case, &script, Some(&expected))?;
     }
     compare_cases(&dir, &lakes)?;
+    pushes_cases(&dir)?;
+    // The table size at the slider's ends and in between.
+    for bins in [2, 10, 17, 30] {
+        let script = Script::fill(CART_POLE_TABLE.text, &cart_pole_table::values(bins))?;
+        let expected = format!(
+            "{}\n",
+            icepole_lessons::cart_pole::table_size::describe(bins)
+        );
+        write(
+            &dir,
+            &format!("cartpole-table-{bins}"),
+            &script.text(),
+            Some(&expected),
+        )?;
+    }
     for seed in [0, 7, u64::MAX] {
         let case = format!("cartpole-{seed}");
         let script = Script::fill(CART_POLE.text, &cart_pole::values(seed, 20))?.text();
@@ -155,6 +170,63 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     planning_cases(&dir)?;
     cliff_walking_cases(&dir)?;
     println!("wrote the exports to {}", dir.display());
+    Ok(())
+}
+
+/// The CartPole pushes: the first episode pushed one way until it ends (the pole falls, or the
+/// cart runs off), later episodes after the random agent's, pushed back and forth until the
+/// time limit cuts one short, and a seed that wraps.
+fn pushes_cases(dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
+    use icepole::env::cart_pole::Push;
+    use icepole_lessons::cart_pole::sim::{CartPoleSim, Ending};
+    let cases: [(u64, usize, &[Push]); 4] = [
+        (0, 0, &[Push::Right]),
+        (7, 3, &[Push::Left, Push::Right]),
+        (12, 1, &[Push::Left, Push::Left, Push::Right, Push::Right]),
+        (u64::MAX, 2, &[Push::Right, Push::Left, Push::Left]),
+    ];
+    for (seed, earlier, pattern) in cases {
+        let mut sim = CartPoleSim::new(seed);
+        sim.run_random_episodes(earlier);
+        // Push with the pattern, over and over, until the episode ends.
+        for push in pattern.iter().cycle() {
+            if sim.push(*push) != Ending::Running {
+                break;
+            }
+        }
+        let script = Script::fill(CART_POLE_PUSHES.text, &cart_pole_pushes::values(&sim, seed))?;
+        let expected = cart_pole_pushes::output(seed, sim.episode(), sim.pushes());
+        write(
+            dir,
+            &format!("cartpole-pushes-{seed}-{earlier}"),
+            &script.text(),
+            Some(&expected),
+        )?;
+    }
+    // Pushed the way the pole leans: it stays up until the time limit cuts the episode short.
+    let mut sim = CartPoleSim::new(4);
+    loop {
+        let [_, _, theta, theta_dot] = sim.state();
+        let push = if theta + theta_dot > 0.0 {
+            Push::Right
+        } else {
+            Push::Left
+        };
+        if sim.push(push) != Ending::Running {
+            break;
+        }
+    }
+    if sim.ending() != Ending::Truncated {
+        return Err("the balancing pushes did not reach the time limit".into());
+    }
+    let script = Script::fill(CART_POLE_PUSHES.text, &cart_pole_pushes::values(&sim, 4))?;
+    let expected = cart_pole_pushes::output(4, sim.episode(), sim.pushes());
+    write(
+        dir,
+        "cartpole-pushes-balanced",
+        &script.text(),
+        Some(&expected),
+    )?;
     Ok(())
 }
 

@@ -9,6 +9,8 @@
 //! executed and show the values it touches.
 
 pub mod cart_pole;
+pub mod cart_pole_pushes;
+pub mod cart_pole_table;
 pub mod cliff_walking;
 pub mod dqn;
 pub mod dqn_seeds;

@@ -36,6 +36,10 @@ pub struct CartPoleSim {
     ending: Ending,
     last_push: Option<Push>,
     lengths: Vec<u32>,
+    /// Resets so far, the first included: the episode under way is number `resets - 1`.
+    resets: usize,
+    /// This episode's pushes, the learner's and the random agent's, in order.
+    pushes: Vec<Push>,
 }
 
 impl CartPoleSim {
@@ -51,6 +55,8 @@ impl CartPoleSim {
             ending: Ending::Running,
             last_push: None,
             lengths: Vec::new(),
+            resets: 0,
+            pushes: Vec::new(),
         };
         sim.reset();
         sim
@@ -63,6 +69,8 @@ impl CartPoleSim {
         self.steps = 0;
         self.ending = Ending::Running;
         self.last_push = None;
+        self.resets += 1;
+        self.pushes.clear();
     }
 
     /// Pushes the cart for one 20 ms step; a push after the episode ended starts a new one.
@@ -74,6 +82,7 @@ impl CartPoleSim {
         let step = self.env.step(push, &mut self.env_rng);
         self.steps += 1;
         self.last_push = Some(push);
+        self.pushes.push(push);
         self.ending = if step.terminated {
             Ending::Terminated
         } else if step.truncated || self.steps >= MAX_STEPS {
@@ -130,6 +139,17 @@ impl CartPoleSim {
     /// The last push, if any in this episode.
     pub fn last_push(&self) -> Option<Push> {
         self.last_push
+    }
+
+    /// The episode under way (or just ended), counted from 0: how many starting states the
+    /// seed's generator gave before this one's.
+    pub fn episode(&self) -> usize {
+        self.resets.saturating_sub(1)
+    }
+
+    /// This episode's pushes so far, in order.
+    pub fn pushes(&self) -> &[Push] {
+        &self.pushes
     }
 
     /// The length of every finished episode, oldest first.

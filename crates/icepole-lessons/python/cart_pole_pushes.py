@@ -1,0 +1,27 @@
+"""The CartPole episode on icepole's page, its pushes replayed in Gymnasium.
+
+Seed {{SEED}}, episode {{EPISODE}} of the seed (counted from 0), {{STEPS}} pushes so far.
+icepole's CartPole is Gymnasium's bit for bit, and each episode's starting state is the next
+one the generator env.reset(seed=...) creates gives: resetting as often as the page did before
+this episode starts it where the page's started, so every step prints what the page's readout
+shows.
+Needs: pip install gymnasium
+"""
+import gymnasium as gym
+
+SEED = {{SEED}}
+EPISODE = {{EPISODE}}
+PUSHES = {{PUSHES}}  # 0 pushes the cart left, 1 right
+
+env = gym.make("CartPole-v0")  # the lesson's version: an episode is cut short at 200 steps
+obs, info = env.reset(seed=SEED)  # @reset
+for _ in range(EPISODE):
+    obs, info = env.reset()  # the starting state of the page's next episode
+print("reset: obs", [float(x) for x in obs])
+for action in PUSHES:
+    obs, reward, terminated, truncated, info = env.step(action)  # @step
+    done = terminated or truncated
+    print(f"step({action}): obs {[float(x) for x in obs]}, reward {reward}, "
+          f"terminated {terminated}, truncated {truncated}")
+    if done:
+        print("The episode is over: the page's next push starts a new one.")

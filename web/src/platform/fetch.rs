@@ -36,6 +36,12 @@ fn finish(done: &Done, result: Result<String, String>) {
 /// reason it could not, in words. Promise callbacks rather than futures: the app needs no
 /// async executor for this one request.
 pub fn text(path: &str, done: impl FnOnce(Result<String, String>) + 'static) {
+    text_boxed(path, Box::new(done));
+}
+
+/// [`text`]'s work, one copy for every caller: a generic body would be copied into the bundle
+/// once for each closure handed to it.
+fn text_boxed(path: &str, done: Box<dyn FnOnce(Result<String, String>)>) {
     if let Some(text) = cached(path) {
         done(Ok(text));
         return;
@@ -44,7 +50,7 @@ pub fn text(path: &str, done: impl FnOnce(Result<String, String>) + 'static) {
         done(Err("there is no window".into()));
         return;
     };
-    let done: Done = Rc::new(RefCell::new(Some(Box::new(done))));
+    let done: Done = Rc::new(RefCell::new(Some(done)));
     let key = path.to_string();
     let (on_text_done, on_response_done, on_error_done) = (done.clone(), done.clone(), done);
     let on_text = Closure::once(move |text: JsValue| match text.as_string() {

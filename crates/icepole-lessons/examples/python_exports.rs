@@ -115,7 +115,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         };
         let case = format!("qlearning-{name}-{}-{seed}", u8::from(slippery));
         let expected = q_learning::output(map, &settings).ok_or("settings not trainable")?;
-        let script = Script::fill(Q_LEARNING.text, &q_learning::values(map, &settings))?.text();
+        let script =
+            Script::fill(&Q_LEARNING.source(), &q_learning::values(map, &settings))?.text();
         write(&dir, &case, &script, Some(&expected))?;
     }
     compare_cases(&dir, &lakes)?;
@@ -255,7 +256,7 @@ fn compare_cases(dir: &Path, lakes: &[(&str, Map)]) -> Result<(), Box<dyn std::e
             ..Settings::default()
         };
         let values = q_learning_compare::values(map, &settings, seeds);
-        let script = Script::fill(Q_LEARNING_COMPARE.text, &values)?.text();
+        let script = Script::fill(&Q_LEARNING_COMPARE.source(), &values)?.text();
         let expected =
             q_learning_compare::output(map, &settings, seeds).ok_or("settings not trainable")?;
         write(

@@ -59,7 +59,7 @@ mod tests {
             seed: 4,
             ..Settings::default()
         };
-        let text = Script::fill(Q_LEARNING.text, &values(&Map::four_by_four(), &s))
+        let text = Script::fill(&Q_LEARNING.source(), &values(&Map::four_by_four(), &s))
             .unwrap()
             .text();
         assert!(

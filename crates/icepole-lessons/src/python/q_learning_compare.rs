@@ -124,7 +124,7 @@ mod tests {
     #[test]
     fn the_script_names_the_settings_and_both_sides() {
         let script = Script::fill(
-            Q_LEARNING_COMPARE.text,
+            &Q_LEARNING_COMPARE.source(),
             &values(&Map::four_by_four(), &settings(), 4),
         )
         .unwrap();

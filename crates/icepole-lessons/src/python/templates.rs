@@ -3,7 +3,7 @@
 //! The page fetches them from beside the app when a code panel opens, so they are not in its
 //! download: built for the browser (wasm32) a template's `text` is empty, and only the
 //! native side (tests, the export check) reads the text from here. A template may take in
-//! another whole, a part two scripts share (the DQN's `train`): its placeholder gives way to
+//! another whole, a part two scripts share (a lesson's `train`): its placeholder gives way to
 //! the part's text before the values are filled ([`Template::source`]).
 
 /// The [`Template`] of the file `$file` in `python/`: its path beside the app, and its text on
@@ -60,11 +60,16 @@ pub fn take_in(text: &str, key: &str, part: &str) -> String {
 /// The FrozenLake lesson's random agent.
 pub const FROZEN_LAKE: Template = template!("frozen_lake.py");
 
+/// The Q-learning lesson's training in NumPy: one run of the lesson's Q-learning from a
+/// seed, and its goal counts per tenth. The lesson's two scripts take it in.
+pub const Q_LEARNING_TRAIN: Template = template!("q_learning_train.py");
+
 /// The Q-learning lesson's run.
-pub const Q_LEARNING: Template = template!("q_learning.py");
+pub const Q_LEARNING: Template = template!("q_learning.py", "TRAIN" => Q_LEARNING_TRAIN);
 
 /// The Q-learning lesson's comparison: several seeds, slippery and firm ice side by side.
-pub const Q_LEARNING_COMPARE: Template = template!("q_learning_compare.py");
+pub const Q_LEARNING_COMPARE: Template =
+    template!("q_learning_compare.py", "TRAIN" => Q_LEARNING_TRAIN);
 
 /// The CartPole lesson's random agent.
 pub const CART_POLE: Template = template!("cart_pole.py");

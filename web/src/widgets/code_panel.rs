@@ -24,6 +24,12 @@ impl IntoPropValue<TemplatePath> for Template {
     }
 }
 
+impl From<Template> for TemplatePath {
+    fn from(template: Template) -> Self {
+        template.into_prop_value()
+    }
+}
+
 /// The template's whole text if it and its part have been fetched already.
 fn cached(template: TemplatePath) -> Option<String> {
     let text = fetch::cached(template.0)?;
@@ -65,6 +71,13 @@ pub struct CodePanelProps {
     pub file_name: AttrValue,
     /// A stable id (tests find the panel by it).
     pub id: AttrValue,
+}
+
+/// A widget's panel. Every widget's goes through this one function, so each costs the bundle a
+/// call rather than another copy of the component's props builder.
+#[inline(never)]
+pub fn code_panel(props: CodePanelProps) -> Html {
+    html! { <CodePanel ..props /> }
 }
 
 /// The panel, folded until the learner opens it.

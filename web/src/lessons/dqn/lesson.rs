@@ -26,7 +26,7 @@ use crate::platform::media;
 use crate::platform::resize::use_window_size;
 use crate::platform::workers::backend;
 use crate::widgets::caption::captioned;
-use crate::widgets::code_panel::CodePanel;
+use crate::widgets::code_panel::{CodePanelProps, code_panel};
 use crate::widgets::lesson_text::LessonText;
 use crate::widgets::play_controls::PlayControls;
 
@@ -195,10 +195,15 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
             </div>
             <h3>{ "Progress log" }</h3>
             <pre class="dqn-log" role="log" aria-label="Training log" tabindex="0">{ log }</pre>
-            <CodePanel id="dqn-code" template={DQN}
-                values={python_values(&s.dqn.apply_to(s.recipe), s.recipe.id(), s.seed)}
-                active={code_line} live={code_values}
-                file_name={format!("icepole-dqn-{}-seed-{}.py", s.recipe.id(), s.seed)} />
+            { code_panel(CodePanelProps {
+                id: "dqn-code".into(),
+                template: DQN.into(),
+                values: python_values(&s.dqn.apply_to(s.recipe), s.recipe.id(), s.seed),
+                active: code_line,
+                live: code_values,
+                idle: None,
+                file_name: format!("icepole-dqn-{}-seed-{}.py", s.recipe.id(), s.seed).into(),
+            }) }
             <DqnFiles stage={(*stage).clone()} on_loaded={on_loaded} />
             { seeds.view(s, window_width) }
         </article>

@@ -32,7 +32,7 @@ use crate::platform::media;
 use crate::platform::workers::backend;
 use crate::platform::workers::pool::{Pool, RunList};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
-use crate::widgets::code_panel::CodePanel;
+use crate::widgets::code_panel::{CodePanelProps, code_panel};
 use crate::widgets::lesson_text::LessonText;
 use crate::widgets::prediction::prediction_view;
 
@@ -258,10 +258,15 @@ impl SeedsHandle {
                 <p class="status" id="seeds-status" role="status">{ status }</p>
                 { grid(runs, Recipe::Lesson, s, w.version, columns) }
                 { grid(runs, Recipe::Improved, s, w.version, columns) }
-                <CodePanel id="seeds-code" template={DQN_SEEDS}
-                    values={dqn_seeds::values(&s.dqn, s.seed, w.count)} {active} {live}
-                    idle="Train the seeds to see each one's line as it lands."
-                    file_name={dqn_seeds::file_name(s.seed, w.count)} />
+                { code_panel(CodePanelProps {
+                    id: "seeds-code".into(),
+                    template: DQN_SEEDS.into(),
+                    values: dqn_seeds::values(&s.dqn, s.seed, w.count),
+                    active,
+                    live,
+                    idle: Some("Train the seeds to see each one's line as it lands.".into()),
+                    file_name: dqn_seeds::file_name(s.seed, w.count).into(),
+                }) }
             </section>
         }
     }

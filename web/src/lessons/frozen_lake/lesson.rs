@@ -19,7 +19,7 @@ use yew::prelude::*;
 use super::gym_panel::gym_panel;
 use crate::lessons::props::LessonProps;
 use crate::platform::frame_loop::FrameLoop;
-use crate::widgets::code_panel::CodePanel;
+use crate::widgets::code_panel::{CodePanelProps, code_panel};
 use crate::widgets::lake_canvas::LakeCanvas;
 use crate::widgets::lake_fields::{LakeFields, use_map_notice};
 use crate::widgets::lesson_text::LessonText;
@@ -230,9 +230,15 @@ pub fn frozen_lake_lesson(props: &LessonProps) -> Html {
             if !embed {
                 <LessonText part="frozenlake/interface" />
             }
-            <CodePanel id="lake-code" template={FROZEN_LAKE} values={python_values(&map, s.slippery, s.seed, 10)}
-                {active} live={values}
-                file_name={format!("icepole-frozenlake-seed-{}.py", s.seed)} />
+            { code_panel(CodePanelProps {
+                id: "lake-code".into(),
+                template: FROZEN_LAKE.into(),
+                values: python_values(&map, s.slippery, s.seed, 10),
+                active,
+                live: values,
+                idle: None,
+                file_name: format!("icepole-frozenlake-seed-{}.py", s.seed).into(),
+            }) }
             <LakeFields settings={s.clone()} on_change={props.on_change.clone()} />
             if !embed {
                 <LessonText part="frozenlake/random-agent" />

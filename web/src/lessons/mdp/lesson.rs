@@ -20,7 +20,7 @@ use super::diagram::MdpDiagram;
 use super::labels_view::LabelsWidget;
 use crate::lessons::props::LessonProps;
 use crate::platform::frame_loop::FrameLoop;
-use crate::widgets::code_panel::CodePanel;
+use crate::widgets::code_panel::{CodePanelProps, code_panel};
 use crate::widgets::hyper_fields::HyperFields;
 use crate::widgets::lesson_text::LessonText;
 use crate::widgets::play_controls::PlayControls;
@@ -164,9 +164,15 @@ pub fn mdp_lesson(props: &LessonProps) -> Html {
                     <label for="field-values">{ "Show value iteration's values and greedy policy" }</label>
                 </div>
                 <p id="mdp-values">{ value_text }</p>
-                <CodePanel id="mdp-code" template={MDP} values={python_values(s.seed, 20, s.gamma)}
-                    {active} live={values}
-                    file_name={format!("icepole-mdp-seed-{}.py", s.seed)} />
+                { code_panel(CodePanelProps {
+                    id: "mdp-code".into(),
+                    template: MDP.into(),
+                    values: python_values(s.seed, 20, s.gamma),
+                    active,
+                    live: values,
+                    idle: None,
+                    file_name: format!("icepole-mdp-seed-{}.py", s.seed).into(),
+                }) }
             </div>
             }
             if !embed {

@@ -24,7 +24,7 @@ use crate::platform::clock::now_ms;
 use crate::platform::frame_loop::FrameLoop;
 use crate::platform::media;
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
-use crate::widgets::code_panel::CodePanel;
+use crate::widgets::code_panel::{CodePanelProps, code_panel};
 use crate::widgets::hyper_fields::HyperFields;
 use crate::widgets::lake_fields::{LakeFields, use_map_notice};
 use crate::widgets::lesson_text::LessonText;
@@ -304,8 +304,15 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
                         </table>
                     </details>
                 }
-                <CodePanel id="plan-code" template={PLANNING} values={python::values(&problem, s.method, s.gamma)}
-                    active={Some(active)} {live} file_name={python::file_name(&s)} />
+                { code_panel(CodePanelProps {
+                    id: "plan-code".into(),
+                    template: PLANNING.into(),
+                    values: python::values(&problem, s.method, s.gamma),
+                    active: Some(active),
+                    live,
+                    idle: None,
+                    file_name: python::file_name(&s).into(),
+                }) }
             </div>
             <HyperFields settings={s.clone()} on_change={props.on_change.clone()} disabled={running} keys={FIELD_KEYS} />
             if s.problem == PlanProblem::Lake {

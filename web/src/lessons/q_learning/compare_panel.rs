@@ -22,7 +22,7 @@ use crate::platform::media;
 use crate::platform::workers::backend;
 use crate::platform::workers::pool::{Pool, RunList};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
-use crate::widgets::code_panel::CodePanel;
+use crate::widgets::code_panel::{CodePanelProps, code_panel};
 
 impl RunList for Comparison {
     fn next_request(&mut self) -> Option<(usize, JobRequest)> {
@@ -172,10 +172,15 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
                 { chart(0) }
                 { chart(1) }
             </div>
-            <CodePanel id="compare-code" template={Q_LEARNING_COMPARE}
-                values={q_learning_compare::values(&map, &props.settings, *seeds)}
-                {active} {live} idle="Press Compare to see each run's line as its seed trains."
-                file_name={q_learning_compare::file_name(&props.settings, *seeds)} />
+            { code_panel(CodePanelProps {
+                id: "compare-code".into(),
+                template: Q_LEARNING_COMPARE.into(),
+                values: q_learning_compare::values(&map, &props.settings, *seeds),
+                active,
+                live,
+                idle: Some("Press Compare to see each run's line as its seed trains.".into()),
+                file_name: q_learning_compare::file_name(&props.settings, *seeds).into(),
+            }) }
         </section>
     }
 }

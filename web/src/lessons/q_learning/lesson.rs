@@ -24,7 +24,7 @@ use crate::draw::charts::q_learning::{draw_goal_counts, draw_returns};
 use crate::lessons::props::LessonProps;
 use crate::platform::{media, storage};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
-use crate::widgets::code_panel::CodePanel;
+use crate::widgets::code_panel::{CodePanelProps, code_panel};
 use crate::widgets::hyper_fields::HyperFields;
 use crate::widgets::lake_canvas::LakeCanvas;
 use crate::widgets::lake_fields::{LakeFields, use_map_notice};
@@ -223,9 +223,15 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
                     <ChartCanvas id="goals-chart" version={chart_version} draw={draw_counts_fn}
                         label={view.counts_label()} />
                 </div>
-                <CodePanel id="q-code" template={Q_LEARNING} values={python_values(&map, &s)}
-                    {active} live={values}
-                    file_name={format!("icepole-qlearning-seed-{}.py", s.seed)} />
+                { code_panel(CodePanelProps {
+                    id: "q-code".into(),
+                    template: Q_LEARNING.into(),
+                    values: python_values(&map, &s),
+                    active,
+                    live: values,
+                    idle: None,
+                    file_name: format!("icepole-qlearning-seed-{}.py", s.seed).into(),
+                }) }
                 <QFiles q={table} returns={returns} map_text={map_text.clone()}
                     slippery={s.slippery} seed={s.seed} on_import={on_import} />
             </div>

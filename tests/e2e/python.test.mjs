@@ -163,3 +163,37 @@ test('DQN seeds: the seeds\' script lights each seed as it lands, with its solve
     assert.deepEqual(await seriousAxeViolations(page), []);
   });
 });
+
+test('CartPole: a push lights env.step with what it returned, and the table\'s size follows the slider', async (t) => {
+  await withApp(t, '?lesson=cartpole&seed=2', async ({ page }) => {
+    await waitForApp(page);
+    await openPanel(page, 'pushes-code');
+    assert.match(await page.locator('#pushes-code .code-line.active').innerText(), /env\.reset\(seed=SEED\)/);
+    await page.getByRole('button', { name: 'Push right →' }).click();
+    await page.getByRole('button', { name: '← Push left' }).click();
+    assert.match(await page.locator('#pushes-code .code-line.active').innerText(), /env\.step\(action\)/);
+    const values = await page.locator('#pushes-code .code-values').innerText();
+    assert.match(values, /action = 0, obs = \[-?\d\.\d{3}, -?\d\.\d{3}, -?\d\.\d{3}, -?\d\.\d{3}\], reward = 1\.0, terminated = False, truncated = False/);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator('#pushes-code').getByRole('button', { name: 'Download as Python' }).click(),
+    ]);
+    assert.equal(download.suggestedFilename(), 'icepole-cartpole-seed-2-episode-0.py');
+    const script = (await readFile(await download.path())).toString();
+    assert.match(script, /^SEED = 2\nEPISODE = 0\nPUSHES = \[1, 0\]/m);
+    assert.doesNotMatch(script, /# @|\{\{/, 'the template markers are gone');
+
+    await page.locator('#field-bins').fill('12');
+    await openPanel(page, 'table-code');
+    assert.match(await page.locator('#table-code .code-line.active').innerText(), /^print\(/);
+    assert.match(await page.locator('#table-code .code-values').innerText(), /rows = 20736, q_table\.size = 41472, weights = 1418/);
+    assert.match(await page.locator('#table-size').innerText(), /20,736 table rows, 41,472 Q-values/);
+    assert.match(await page.locator('#table-code pre.code').innerText(), /^BINS = 12$/m);
+    const [table] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator('#table-code').getByRole('button', { name: 'Download as Python' }).click(),
+    ]);
+    assert.equal(table.suggestedFilename(), 'icepole-cartpole-table-12-bins.py');
+    assert.deepEqual(await seriousAxeViolations(page), []);
+  });
+});

@@ -1,15 +1,16 @@
 //! The CartPole lesson: the cart and pole drawn to Gymnasium's geometry, pushed by the
 //! learner with the arrow keys (or the two push buttons) or by a random agent, with the
-//! observation read out and the random agent's episode lengths charted.
+//! observation read out and the random agent's episode lengths charted. The pushes' panel
+//! replays the episode on screen in Gymnasium; the random agent's runs its first episodes.
 
 use icepole::env::cart_pole::Push;
-use icepole_lessons::cart_pole::sim::Ending;
 use icepole_lessons::cart_pole::sim::MAX_STEPS;
 use icepole_lessons::cart_pole::stage::CartPoleStage;
 use icepole_lessons::cart_pole::{prediction, table_size};
 use icepole_lessons::prediction::Outcome;
 use icepole_lessons::python::cart_pole::values as python_values;
-use icepole_lessons::python::{Tag, templates::CART_POLE};
+use icepole_lessons::python::templates::{CART_POLE, CART_POLE_PUSHES, CART_POLE_TABLE};
+use icepole_lessons::python::{cart_pole_pushes, cart_pole_table};
 use yew::prelude::*;
 
 use super::readout::Readout;
@@ -21,7 +22,7 @@ use crate::platform::canvas::context_2d;
 use crate::platform::frame_loop::FrameLoop;
 use crate::platform::media;
 use crate::widgets::caption::captioned;
-use crate::widgets::code_panel::CodePanel;
+use crate::widgets::code_panel::{CodePanelProps, code_panel};
 use crate::widgets::lesson_text::LessonText;
 use crate::widgets::play_controls::PlayControls;
 use crate::widgets::prediction::prediction_view;
@@ -129,48 +130,8 @@ pub fn cart_pole_lesson(props: &LessonProps) -> Html {
 
     let s = stage.borrow();
     let status = s.status();
-    let (active, values) = match s.sim.last_push() {
-        Some(push) => {
-            let o = s.sim.observation();
-            (
-                Some(Tag::Step),
-                vec![
-                    ("action".to_string(), (push as usize).to_string()),
-                    (
-                        "obs".to_string(),
-                        // As f64: one float formatter in the bundle, not two.
-                        format!(
-                            "[{:.3}, {:.3}, {:.3}, {:.3}]",
-                            f64::from(o[0]),
-                            f64::from(o[1]),
-                            f64::from(o[2]),
-                            f64::from(o[3])
-                        ),
-                    ),
-                    ("reward".to_string(), "1.0".to_string()),
-                    (
-                        "terminated".to_string(),
-                        if s.sim.ending() == Ending::Terminated {
-                            "True"
-                        } else {
-                            "False"
-                        }
-                        .to_string(),
-                    ),
-                    (
-                        "truncated".to_string(),
-                        if s.sim.ending() == Ending::Truncated {
-                            "True"
-                        } else {
-                            "False"
-                        }
-                        .to_string(),
-                    ),
-                ],
-            )
-        }
-        None => (Some(Tag::Reset), Vec::new()),
-    };
+    let (active, values) = cart_pole_pushes::live(&s.sim);
+    let (table_line, table_values) = cart_pole_table::live(*bins);
     html! {
         <article class="lesson-body cart-pole-lesson">
             if !props.settings.is_embedded() {
@@ -191,6 +152,15 @@ pub fn cart_pole_lesson(props: &LessonProps) -> Html {
                 <button type="button" onclick={on_right}>{ "Push right →" }</button>
             </div>
             <Readout state={s.sim.state()} last_push={s.sim.last_push()} />
+            { code_panel(CodePanelProps {
+                id: "pushes-code".into(),
+                template: CART_POLE_PUSHES.into(),
+                values: cart_pole_pushes::values(&s.sim, seed),
+                active,
+                live: values.clone(),
+                idle: None,
+                file_name: format!("icepole-cartpole-seed-{seed}-episode-{}.py", s.sim.episode()).into(),
+            }) }
             <h3>{ "A random agent" }</h3>
             if !props.settings.is_embedded() {
                 { prediction_view(&prediction::question(seed), *guess, outcome.as_ref(), &on_guess, &on_predict, false) }
@@ -200,9 +170,15 @@ pub fn cart_pole_lesson(props: &LessonProps) -> Html {
                 <button type="button" onclick={on_hundred}>{ "Run 100 episodes" }</button>
             </PlayControls>
             <p class="cart-pole-summary">{ s.summary() }</p>
-            <CodePanel id="cartpole-code" template={CART_POLE} values={python_values(seed, 100)}
-                {active} live={values}
-                file_name={format!("icepole-cartpole-seed-{seed}.py")} />
+            { code_panel(CodePanelProps {
+                id: "cartpole-code".into(),
+                template: CART_POLE.into(),
+                values: python_values(seed, 100),
+                active,
+                live: values,
+                idle: None,
+                file_name: format!("icepole-cartpole-seed-{seed}.py").into(),
+            }) }
             { captioned(html! {
                 <canvas ref={chart_ref} class="chart" width="640" height="260" role="img" aria-label={CHART_LABEL} />
             }, CHART_LABEL) }
@@ -214,6 +190,15 @@ pub fn cart_pole_lesson(props: &LessonProps) -> Html {
                         max={table_size::BINS.end().to_string()} value={bins.to_string()} oninput={on_bins} />
                 </div>
                 <output for="field-bins" id="table-size" aria-live="polite">{ table_size::describe(*bins) }</output>
+                { code_panel(CodePanelProps {
+                    id: "table-code".into(),
+                    template: CART_POLE_TABLE.into(),
+                    values: cart_pole_table::values(*bins),
+                    active: table_line,
+                    live: table_values,
+                    idle: None,
+                    file_name: format!("icepole-cartpole-table-{}-bins.py", *bins).into(),
+                }) }
             </section>
         </article>
     }

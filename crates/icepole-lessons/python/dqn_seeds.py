@@ -1,10 +1,8 @@
-"""Many seeds of each of the two recipes of icepole's DQN lesson, in PyTorch: seeds {{SEED_TEXT}}.
+"""Many seeds of each recipe of icepole's DQN lesson, in PyTorch: seeds {{SEED_TEXT}}.
 
-Each seed is one run of the lesson's DQN script, the same train() with the recipe's settings:
-the same recipe in law, not in bits. icepole draws every random number from one seeded
-generator and computes in its own order, PyTorch initialises and samples in its own way, so a
-seed here is not the page's seed and its "solved after" is another; over many seeds each recipe
-solves about as often, and about as soon, as on the page.
+Each seed is one run of the lesson's DQN script, its train() with the recipe's settings: the
+same recipe in law, not in bits. PyTorch initialises and samples in its own way, so a seed here
+is not the page's seed; over many seeds each recipe solves about as often, and as soon.
 Needs: pip install gymnasium numpy torch
 """
 {{TRAIN}}

@@ -90,3 +90,99 @@ test('DQN: the panel is the recipe on screen, the learner\'s own settings includ
     assert.doesNotMatch((await readFile(await download.path())).toString(), /# @|\{\{/);
   });
 });
+
+/** Records every text the panel's status line shows from now on. */
+const recordStatus = (page, id) => page.evaluate((id) => {
+  const status = document.querySelector(`#${id} .code-values`);
+  window.seenStatus = [status.textContent];
+  new MutationObserver(() => window.seenStatus.push(status.textContent))
+    .observe(status, { childList: true, characterData: true, subtree: true });
+}, id);
+
+test('Q-learning comparison: each run is lit as its seed trains, then both sides\' means', async (t) => {
+  await withApp(t, '?lesson=qlearning&seed=1&episodes=1000', async ({ page }) => {
+    await waitForApp(page);
+    await page.getByLabel('Seeds per side').fill('2');
+    await page.getByLabel('Seeds per side').press('Tab');
+    await openPanel(page, 'compare-code');
+    assert.match(await page.locator('#compare-code .code-values').innerText(), /Press Compare/);
+    await recordStatus(page, 'compare-code');
+    await page.getByRole('button', { name: 'Compare' }).click();
+    await page.waitForFunction(() => /Firm ice: 2 runs/.test(document.querySelector('.compare').textContent), null, { timeout: 20_000 });
+    const seen = await page.evaluate(() => window.seenStatus);
+    assert.ok(seen.some((s) => /name = "(Slippery|Firm) ice", seed = [12], (episodes run = \d+ of 1000|goals in the last tenth = \d+)/.test(s)),
+      seen.join('\n'));
+    assert.match(await page.locator('#compare-code .code-line.active').innerText(), /goals in the last tenth of each run/);
+    // The means the panel shows are the ones under the charts.
+    const values = await page.locator('#compare-code .code-values').innerText();
+    const text = await page.locator('.compare .side-by-side').innerText();
+    for (const side of ['Slippery ice', 'Firm ice']) {
+      const mean = text.match(new RegExp(`${side}: 2 runs, on average ([\\d.]+) goals`))[1];
+      assert.match(values, new RegExp(`mean for ${side} = ${mean.replace('.', '\\.')}\\b`), values);
+    }
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator('#compare-code').getByRole('button', { name: 'Download as Python' }).click(),
+    ]);
+    assert.equal(download.suggestedFilename(), 'icepole-qlearning-compare-seeds-1-2.py');
+    const script = (await readFile(await download.path())).toString();
+    assert.match(script, /^EPISODES = 1000\nSEEDS = range\(1, 3\)\n/m);
+    assert.doesNotMatch(script, /# @|\{\{/, 'the template markers are gone');
+    assert.deepEqual(await seriousAxeViolations(page), []);
+  });
+});
+
+test('DQN seeds: the seeds\' script lights each seed as it lands, with its solved-after', async (t) => {
+  await withApp(t, '?lesson=dqn&seed=4&dqn_episodes=30', async ({ page }) => {
+    await waitForApp(page);
+    await page.locator('#seeds-count').fill('1');
+    await page.locator('#seeds-count').press('Tab');
+    await openPanel(page, 'seeds-code');
+    assert.match(await page.locator('#seeds-code .code-values').innerText(), /Train the seeds/);
+    const code = await page.locator('#seeds-code pre.code').innerText();
+    assert.match(code, /same recipe in law, not in bits/);
+    assert.match(code, /def train\(seed, log\):/, 'the one-run script\'s train() is taken in');
+    assert.equal(code.match(/ {8}EPISODES=30,/g).length, 2, 'both recipes run the learner\'s episodes');
+    await page.getByRole('button', { name: 'Train 1 seeds of each recipe', exact: true }).click();
+    await page.waitForSelector('.dqn-seeds[data-phase="done"]', { timeout: 120_000 });
+    assert.match(await page.locator('#seeds-code .code-line.active').innerText(), /after = train\(seed, log=/);
+    // The seed lit is one the page has finished, with the page's verdict.
+    const values = await page.locator('#seeds-code .code-values').innerText();
+    const [, recipe, after] = values.match(/name = "(lesson|improved)", seed = 4, after = (None|\d+)/) ?? [];
+    assert.ok(recipe, values);
+    const results = await page.locator('.dqn-seeds').getAttribute('data-results');
+    assert.match(results, new RegExp(`${recipe}:4:${after === 'None' ? 'none' : after}:`), results);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator('#seeds-code').getByRole('button', { name: 'Download as Python' }).click(),
+    ]);
+    assert.equal(download.suggestedFilename(), 'icepole-dqn-seeds-4.py');
+    const script = (await readFile(await download.path())).toString();
+    assert.match(script, /^SEEDS = range\(4, 5\)$/m);
+    assert.doesNotMatch(script, /# @|\{\{/, 'the template markers are gone');
+    assert.deepEqual(await seriousAxeViolations(page), []);
+  });
+});
+
+test('CartPole: a push lights env.step with what it returned, and the download replays the episode', async (t) => {
+  await withApp(t, '?lesson=cartpole&seed=2', async ({ page }) => {
+    await waitForApp(page);
+    await openPanel(page, 'pushes-code');
+    assert.match(await page.locator('#pushes-code .code-line.active').innerText(), /env\.reset\(seed=SEED\)/);
+    await page.getByRole('button', { name: 'Push right →' }).click();
+    await page.getByRole('button', { name: '← Push left' }).click();
+    assert.match(await page.locator('#pushes-code .code-line.active').innerText(), /env\.step\(action\)/);
+    const values = await page.locator('#pushes-code .code-values').innerText();
+    assert.match(values, /action = 0, obs = \[-?\d\.\d{3}, -?\d\.\d{3}, -?\d\.\d{3}, -?\d\.\d{3}\], reward = 1\.0, terminated = False, truncated = False/);
+    const [download] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator('#pushes-code').getByRole('button', { name: 'Download as Python' }).click(),
+    ]);
+    assert.equal(download.suggestedFilename(), 'icepole-cartpole-seed-2-episode-0.py');
+    const script = (await readFile(await download.path())).toString();
+    assert.match(script, /^SEED = 2\nEPISODE = 0\nPUSHES = \[1, 0\]/m);
+    assert.doesNotMatch(script, /# @|\{\{/, 'the template markers are gone');
+
+    assert.deepEqual(await seriousAxeViolations(page), []);
+  });
+});

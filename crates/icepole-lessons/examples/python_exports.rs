@@ -14,10 +14,12 @@ use icepole_lessons::cliff_walking::RaceConfig;
 use icepole_lessons::dqn::params::Recipe;
 use icepole_lessons::planning::Problem;
 use icepole_lessons::python::templates::{
-    CART_POLE, CLIFF_WALKING, DQN, FROZEN_LAKE, MDP, PLANNING, Q_LEARNING,
+    CART_POLE, CART_POLE_PUSHES, CLIFF_WALKING, DQN, DQN_SEEDS, FROZEN_LAKE, MDP, PLANNING,
+    Q_LEARNING, Q_LEARNING_COMPARE,
 };
 use icepole_lessons::python::{
-    Script, cart_pole, cliff_walking, dqn, frozen_lake, mdp, planning, q_learning,
+    Script, cart_pole, cart_pole_pushes, cliff_walking, dqn, dqn_seeds, frozen_lake, mdp, planning,
+    q_learning, q_learning_compare,
 };
 use icepole_lessons::settings::{Lesson, MapChoice, PlanMethod, Settings};
 
@@ -113,9 +115,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         };
         let case = format!("qlearning-{name}-{}-{seed}", u8::from(slippery));
         let expected = q_learning::output(map, &settings).ok_or("settings not trainable")?;
-        let script = Script::fill(Q_LEARNING.text, &q_learning::values(map, &settings))?.text();
+        let script =
+            Script::fill(&Q_LEARNING.source(), &q_learning::values(map, &settings))?.text();
         write(&dir, &case, &script, Some(&expected))?;
     }
+    compare_cases(&dir, &lakes)?;
+    pushes_cases(&dir)?;
     for seed in [0, 7, u64::MAX] {
         let case = format!("cartpole-{seed}");
         let script = Script::fill(CART_POLE.text, &cart_pole::values(seed, 20))?.text();
@@ -139,11 +144,114 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     for recipe in Recipe::ALL {
         let case = format!("dqn-{}", recipe.id());
         let values = dqn::values(&recipe.config(), recipe.id(), 5);
-        write(&dir, &case, &Script::fill(DQN.text, &values)?.text(), None)?;
+        write(
+            &dir,
+            &case,
+            &Script::fill(&DQN.source(), &values)?.text(),
+            None,
+        )?;
     }
+    let seeds = dqn_seeds::values(&Default::default(), 0, 10);
+    let script = Script::fill(&DQN_SEEDS.source(), &seeds)?.text();
+    write(&dir, "dqn-seeds", &script, None)?;
     planning_cases(&dir)?;
     cliff_walking_cases(&dir)?;
     println!("wrote the exports to {}", dir.display());
+    Ok(())
+}
+
+/// The CartPole pushes: the first episode pushed one way until it ends (the pole falls, or the
+/// cart runs off), later episodes after the random agent's, pushed back and forth until the
+/// time limit cuts one short, and a seed that wraps.
+fn pushes_cases(dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
+    use icepole::env::cart_pole::Push;
+    use icepole_lessons::cart_pole::sim::{CartPoleSim, Ending};
+    let cases: [(u64, usize, &[Push]); 4] = [
+        (0, 0, &[Push::Right]),
+        (7, 3, &[Push::Left, Push::Right]),
+        (12, 1, &[Push::Left, Push::Left, Push::Right, Push::Right]),
+        (u64::MAX, 2, &[Push::Right, Push::Left, Push::Left]),
+    ];
+    for (seed, earlier, pattern) in cases {
+        let mut sim = CartPoleSim::new(seed);
+        sim.run_random_episodes(earlier);
+        // Push with the pattern, over and over, until the episode ends.
+        for push in pattern.iter().cycle() {
+            if sim.push(*push) != Ending::Running {
+                break;
+            }
+        }
+        let script = Script::fill(CART_POLE_PUSHES.text, &cart_pole_pushes::values(&sim, seed))?;
+        let expected = cart_pole_pushes::output(seed, sim.episode(), sim.pushes());
+        write(
+            dir,
+            &format!("cartpole-pushes-{seed}-{earlier}"),
+            &script.text(),
+            Some(&expected),
+        )?;
+    }
+    // Pushed the way the pole leans: it stays up until the time limit cuts the episode short.
+    let mut sim = CartPoleSim::new(4);
+    loop {
+        let [_, _, theta, theta_dot] = sim.state();
+        let push = if theta + theta_dot > 0.0 {
+            Push::Right
+        } else {
+            Push::Left
+        };
+        if sim.push(push) != Ending::Running {
+            break;
+        }
+    }
+    if sim.ending() != Ending::Truncated {
+        return Err("the balancing pushes did not reach the time limit".into());
+    }
+    let script = Script::fill(CART_POLE_PUSHES.text, &cart_pole_pushes::values(&sim, 4))?;
+    let expected = cart_pole_pushes::output(4, sim.episode(), sim.pushes());
+    write(
+        dir,
+        "cartpole-pushes-balanced",
+        &script.text(),
+        Some(&expected),
+    )?;
+    Ok(())
+}
+
+/// The Q-learning comparison: both sides over a few seeds, on each kind of lake, with other
+/// hyperparameters, and with seeds that wrap round past the largest.
+fn compare_cases(dir: &Path, lakes: &[(&str, Map)]) -> Result<(), Box<dyn std::error::Error>> {
+    let cases = [
+        // (lake, first seed, seeds per side, alpha, gamma, episodes)
+        ("4x4", 0, 3, 0.1, 0.95, 1000),
+        ("8x8", 4, 2, 0.1, 0.95, 400),
+        ("custom", 9, 3, 0.5, 0.9, 300),
+        ("random", 2, 2, 0.2, 0.99, 250),
+        ("4x4", u64::MAX, 2, 0.1, 0.95, 200),
+    ];
+    for (name, seed, seeds, alpha, gamma, episodes) in cases {
+        let map = &lakes
+            .iter()
+            .find(|(n, _)| *n == name)
+            .ok_or("no such lake")?
+            .1;
+        let settings = Settings {
+            seed,
+            alpha,
+            gamma,
+            episodes,
+            ..Settings::default()
+        };
+        let values = q_learning_compare::values(map, &settings, seeds);
+        let script = Script::fill(&Q_LEARNING_COMPARE.source(), &values)?.text();
+        let expected =
+            q_learning_compare::output(map, &settings, seeds).ok_or("settings not trainable")?;
+        write(
+            dir,
+            &format!("qlearning-compare-{name}-{seed}"),
+            &script,
+            Some(&expected),
+        )?;
+    }
     Ok(())
 }
 

@@ -9,13 +9,17 @@
 //! executed and show the values it touches.
 
 pub mod cart_pole;
+pub mod cart_pole_pushes;
 pub mod cliff_walking;
 pub mod dqn;
+pub mod dqn_seeds;
 pub mod frozen_lake;
 pub mod mdp;
 pub mod planning;
 pub mod q_learning;
+pub mod q_learning_compare;
 pub mod script;
+pub mod seeds;
 pub mod templates;
 
 pub use script::{Line, Script, Tag};

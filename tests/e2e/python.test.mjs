@@ -164,7 +164,7 @@ test('DQN seeds: the seeds\' script lights each seed as it lands, with its solve
   });
 });
 
-test('CartPole: a push lights env.step with what it returned, and the download replays the episode', async (t) => {
+test('CartPole: a push lights env.step with what it returned, and the table\'s size follows the slider', async (t) => {
   await withApp(t, '?lesson=cartpole&seed=2', async ({ page }) => {
     await waitForApp(page);
     await openPanel(page, 'pushes-code');
@@ -183,6 +183,17 @@ test('CartPole: a push lights env.step with what it returned, and the download r
     assert.match(script, /^SEED = 2\nEPISODE = 0\nPUSHES = \[1, 0\]/m);
     assert.doesNotMatch(script, /# @|\{\{/, 'the template markers are gone');
 
+    await page.locator('#field-bins').fill('12');
+    await openPanel(page, 'table-code');
+    assert.match(await page.locator('#table-code .code-line.active').innerText(), /^print\(/);
+    assert.match(await page.locator('#table-code .code-values').innerText(), /rows = 20736, q_table\.size = 41472, weights = 1418/);
+    assert.match(await page.locator('#table-size').innerText(), /20,736 table rows, 41,472 Q-values/);
+    assert.match(await page.locator('#table-code pre.code').innerText(), /^BINS = 12$/m);
+    const [table] = await Promise.all([
+      page.waitForEvent('download'),
+      page.locator('#table-code').getByRole('button', { name: 'Download as Python' }).click(),
+    ]);
+    assert.equal(table.suggestedFilename(), 'icepole-cartpole-table-12-bins.py');
     assert.deepEqual(await seriousAxeViolations(page), []);
   });
 });

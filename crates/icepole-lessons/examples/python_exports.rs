@@ -14,12 +14,12 @@ use icepole_lessons::cliff_walking::RaceConfig;
 use icepole_lessons::dqn::params::Recipe;
 use icepole_lessons::planning::Problem;
 use icepole_lessons::python::templates::{
-    CART_POLE, CART_POLE_PUSHES, CLIFF_WALKING, DQN, DQN_SEEDS, FROZEN_LAKE, MDP, PLANNING,
-    Q_LEARNING, Q_LEARNING_COMPARE,
+    CART_POLE, CART_POLE_PUSHES, CART_POLE_TABLE, CLIFF_WALKING, DQN, DQN_SEEDS, FROZEN_LAKE, MDP,
+    PLANNING, Q_LEARNING, Q_LEARNING_COMPARE,
 };
 use icepole_lessons::python::{
-    Script, cart_pole, cart_pole_pushes, cliff_walking, dqn, dqn_seeds, frozen_lake, mdp, planning,
-    q_learning, q_learning_compare,
+    Script, cart_pole, cart_pole_pushes, cart_pole_table, cliff_walking, dqn, dqn_seeds,
+    frozen_lake, mdp, planning, q_learning, q_learning_compare,
 };
 use icepole_lessons::settings::{Lesson, MapChoice, PlanMethod, Settings};
 
@@ -121,6 +121,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     }
     compare_cases(&dir, &lakes)?;
     pushes_cases(&dir)?;
+    // The table size at the slider's ends and in between.
+    for bins in [2, 10, 17, 30] {
+        let script = Script::fill(CART_POLE_TABLE.text, &cart_pole_table::values(bins))?;
+        let expected = format!(
+            "{}\n",
+            icepole_lessons::cart_pole::table_size::describe(bins)
+        );
+        write(
+            &dir,
+            &format!("cartpole-table-{bins}"),
+            &script.text(),
+            Some(&expected),
+        )?;
+    }
     for seed in [0, 7, u64::MAX] {
         let case = format!("cartpole-{seed}");
         let script = Script::fill(CART_POLE.text, &cart_pole::values(seed, 20))?.text();

@@ -10,6 +10,7 @@
 
 pub mod cart_pole;
 pub mod cart_pole_pushes;
+pub mod cart_pole_table;
 pub mod cliff_walking;
 pub mod dqn;
 pub mod dqn_seeds;

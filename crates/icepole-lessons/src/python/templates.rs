@@ -77,6 +77,9 @@ pub const CART_POLE: Template = template!("cart_pole.py");
 /// The CartPole lesson's episode on screen, its pushes replayed.
 pub const CART_POLE_PUSHES: Template = template!("cart_pole_pushes.py");
 
+/// The CartPole lesson's table size: a Q-table's against the network's weights.
+pub const CART_POLE_TABLE: Template = template!("cart_pole_table.py");
+
 /// The MDP lesson's random walk.
 pub const MDP: Template = template!("mdp.py");
 

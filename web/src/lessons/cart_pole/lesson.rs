@@ -9,8 +9,8 @@ use icepole_lessons::cart_pole::stage::CartPoleStage;
 use icepole_lessons::cart_pole::{prediction, table_size};
 use icepole_lessons::prediction::Outcome;
 use icepole_lessons::python::cart_pole::values as python_values;
-use icepole_lessons::python::cart_pole_pushes;
-use icepole_lessons::python::templates::{CART_POLE, CART_POLE_PUSHES};
+use icepole_lessons::python::templates::{CART_POLE, CART_POLE_PUSHES, CART_POLE_TABLE};
+use icepole_lessons::python::{cart_pole_pushes, cart_pole_table};
 use yew::prelude::*;
 
 use super::readout::Readout;
@@ -131,6 +131,7 @@ pub fn cart_pole_lesson(props: &LessonProps) -> Html {
     let s = stage.borrow();
     let status = s.status();
     let (active, values) = cart_pole_pushes::live(&s.sim);
+    let (table_line, table_values) = cart_pole_table::live(*bins);
     html! {
         <article class="lesson-body cart-pole-lesson">
             if !props.settings.is_embedded() {
@@ -189,6 +190,15 @@ pub fn cart_pole_lesson(props: &LessonProps) -> Html {
                         max={table_size::BINS.end().to_string()} value={bins.to_string()} oninput={on_bins} />
                 </div>
                 <output for="field-bins" id="table-size" aria-live="polite">{ table_size::describe(*bins) }</output>
+                { code_panel(CodePanelProps {
+                    id: "table-code".into(),
+                    template: CART_POLE_TABLE.into(),
+                    values: cart_pole_table::values(*bins),
+                    active: table_line,
+                    live: table_values,
+                    idle: None,
+                    file_name: format!("icepole-cartpole-table-{}-bins.py", *bins).into(),
+                }) }
             </section>
         </article>
     }

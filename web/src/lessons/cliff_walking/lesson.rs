@@ -25,7 +25,7 @@ use crate::platform::clock::now_ms;
 use crate::platform::workers::backend;
 use crate::platform::{canvas, media};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
-use crate::widgets::code_panel::CodePanel;
+use crate::widgets::code_panel::{CodePanelProps, code_panel};
 use crate::widgets::hyper_fields::HyperFields;
 use crate::widgets::lake_fields::LakeFields;
 use crate::widgets::lesson_text::LessonText;
@@ -208,9 +208,15 @@ pub fn cliff_walking_lesson(props: &LessonProps) -> Html {
                 </div>
                 <ChartCanvas id="cliff-chart" version={version} draw={draw_chart} label={view.chart_label.clone()} />
                 <div class="cliff-grids">{ for grids }</div>
-                <CodePanel id="cliff-code" template={CLIFF_WALKING} values={python::values(&config)}
-                    {active} {live} file_name={python::file_name(&config)}
-                    idle={AttrValue::from("No line is lit while the runs train; when all are over, the last line lights with the means it prints.")} />
+                { code_panel(CodePanelProps {
+                    id: "cliff-code".into(),
+                    template: CLIFF_WALKING.into(),
+                    values: python::values(&config),
+                    active,
+                    live,
+                    idle: Some("No line is lit while the runs train; when all are over, the last line lights with the means it prints.".into()),
+                    file_name: python::file_name(&config).into(),
+                }) }
             </div>
             <HyperFields settings={s.clone()} on_change={props.on_change.clone()} disabled={playing}
                 keys={FIELD_KEYS} />

@@ -1,9 +1,9 @@
 """The CartPole episode on icepole's page, its pushes replayed in Gymnasium.
 
 Seed {{SEED}}, episode {{EPISODE}} of the seed (counted from 0), {{STEPS}} pushes so far.
-icepole's CartPole is Gymnasium's bit for bit, and each episode starts from the next state the
-generator env.reset(seed=...) creates gives: reset as often as the page was, it starts where
-the page's did, so each step prints what the page's readout shows.
+icepole's CartPole is Gymnasium's bit for bit, and each episode starts from the next state of
+the generator that env.reset(seed=...) seeds: reset as often as the page was, the episode starts
+where the page's did, so each step prints what the page's readout shows.
 Needs: pip install gymnasium
 """
 import gymnasium as gym

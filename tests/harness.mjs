@@ -106,7 +106,11 @@ export async function withApp(t, query, body, options = {}) {
     }
   });
   page.on('pageerror', (error) => errors.push(`uncaught exception: ${error.message}`));
-  page.on('requestfailed', (request) => errors.push(`request failed: ${request.url()}`));
+  // A request the page's own navigation cut short (a test moving on while a lesson's text still
+  // loads) is aborted, not failed; every other failure counts.
+  page.on('requestfailed', (request) => {
+    if (request.failure()?.errorText !== 'net::ERR_ABORTED') errors.push(`request failed: ${request.url()} (${request.failure()?.errorText})`);
+  });
   page.on('response', (response) => {
     if (response.status() >= 400) errors.push(`HTTP ${response.status()}: ${response.url()}`);
   });

@@ -83,13 +83,16 @@ test('a random agent fails fast, its lengths are charted, and the seed replays t
       const mean = Number(/Mean length: ([\d.]+)/.exec(summary)[1]);
       assert.ok(mean > 12 && mean < 35, `a random agent lasts about 22 steps: ${mean}`);
       summaries.push(summary);
-      const bars = await page.evaluate(() => {
+      // The chart is drawn by the next animation frame, which a loaded machine may delay.
+      const greyPixels = () => {
         const c = document.querySelector('.cart-pole-lesson canvas.chart');
         const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
         let grey = 0;
         for (let i = 0; i < d.length; i += 4) if (d[i] === 150 && d[i + 1] === 150 && d[i + 2] === 150) grey += 1;
         return grey;
-      });
+      };
+      await page.waitForFunction(`(${greyPixels})() > 500`, null, { timeout: 5_000 }).catch(() => {});
+      const bars = await page.evaluate(greyPixels);
       assert.ok(bars > 500, `the chart should show grey bars (${bars} px)`);
     });
   }

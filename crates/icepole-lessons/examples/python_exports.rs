@@ -100,11 +100,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         ("random", false, 7, 0.2, 0.99, 300),
     ];
     for (name, slippery, seed, alpha, gamma, episodes) in runs {
-        let map = &lakes
-            .iter()
-            .find(|(n, _)| *n == name)
-            .ok_or("no such lake")?
-            .1;
+        let map = lake(&lakes, name)?;
         let settings = Settings {
             slippery,
             seed,
@@ -243,11 +239,7 @@ fn compare_cases(dir: &Path, lakes: &[(&str, Map)]) -> Result<(), Box<dyn std::e
         ("4x4", u64::MAX, 2, 0.1, 0.95, 200),
     ];
     for (name, seed, seeds, alpha, gamma, episodes) in cases {
-        let map = &lakes
-            .iter()
-            .find(|(n, _)| *n == name)
-            .ok_or("no such lake")?
-            .1;
+        let map = lake(lakes, name)?;
         let settings = Settings {
             seed,
             alpha,
@@ -304,4 +296,13 @@ fn cliff_walking_cases(dir: &Path) -> Result<(), Box<dyn std::error::Error>> {
         )?;
     }
     Ok(())
+}
+
+/// The lake of `lakes` called `name`.
+fn lake<'a>(lakes: &'a [(&str, Map)], name: &str) -> Result<&'a Map, &'static str> {
+    lakes
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, map)| map)
+        .ok_or("no such lake")
 }

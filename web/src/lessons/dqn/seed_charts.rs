@@ -42,19 +42,74 @@ pub fn canvas_height(seeds: usize, columns: usize) -> u32 {
     seeds.div_ceil(columns.max(1)).max(1) as u32 * cell_height
 }
 
+/// The points of a line through `points` (left to right, in layout pixels) that draw the
+/// same pixels on a canvas `zoom` device pixels per layout pixel: in each device pixel column
+/// its first, lowest, highest and last point, in the order the line passes them (the "M4"
+/// reduction), a point the same as the one before it left out. A run of a thousand episodes in
+/// a chart a hundred pixels wide thus strokes some four hundred segments rather than a
+/// thousand: the page rasterises twenty such charts a few times a second while the workers
+/// train, and the full paths cost its frames their time.
+fn thinned(points: impl IntoIterator<Item = (f64, f64)>, zoom: f64) -> Vec<(f64, f64)> {
+    let mut out: Vec<(f64, f64)> = Vec::new();
+    let mut keep = |[first, low, high, last]: [(f64, f64); 4]| {
+        // The lowest and the highest in the order the line passes them.
+        let (a, b) = if low.0 <= high.0 {
+            (low, high)
+        } else {
+            (high, low)
+        };
+        for point in [first, a, b, last] {
+            if out.last() != Some(&point) {
+                out.push(point);
+            }
+        }
+    };
+    // The column being gathered: its index and its first, lowest, highest and last points.
+    let mut column: Option<(f64, [(f64, f64); 4])> = None;
+    for point in points {
+        let index = (point.0 * zoom).floor();
+        match &mut column {
+            Some((i, [_, low, high, last])) if *i == index => {
+                // Canvas y grows downwards: the lowest value has the largest y.
+                if point.1 > low.1 {
+                    *low = point;
+                }
+                if point.1 < high.1 {
+                    *high = point;
+                }
+                *last = point;
+            }
+            _ => {
+                if let Some((_, gathered)) = column.take() {
+                    keep(gathered);
+                }
+                column = Some((index, [point; 4]));
+            }
+        }
+    }
+    if let Some((_, gathered)) = column {
+        keep(gathered);
+    }
+    out
+}
+
 /// One line through `values` (one per episode) in the box `(x, y, w, h)` whose x axis spans
-/// `episodes` and y axis `top`.
+/// `episodes` and y axis `top`, [`thinned`] for a canvas drawn `zoom` device pixels per layout
+/// pixel.
 fn line(
     ctx: &CanvasRenderingContext2d,
     values: &[f64],
     (x, y, w, h): (f64, f64, f64, f64),
-    episodes: f64,
-    top: f64,
+    (episodes, top): (f64, f64),
+    zoom: f64,
 ) {
+    let points = values
+        .iter()
+        .enumerate()
+        .map(|(e, &v)| (x + w * e as f64 / episodes, y + h - h * v.min(top) / top));
     ctx.begin_path();
-    for (e, &v) in values.iter().enumerate() {
-        let (px, py) = (x + w * e as f64 / episodes, y + h - h * v.min(top) / top);
-        if e == 0 {
+    for (i, (px, py)) in thinned(points, zoom).into_iter().enumerate() {
+        if i == 0 {
             ctx.move_to(px, py);
         } else {
             ctx.line_to(px, py);
@@ -118,11 +173,55 @@ pub fn draw_seed_grid(
         ctx.stroke_rect(area.0, area.1, area.2, area.3);
         let lengths: Vec<f64> = run.lengths.iter().map(|&l| f64::from(l)).collect();
         ctx.set_stroke_style_str(&st.colour(EPISODE_RGB));
-        line(ctx, &lengths, area, span, top);
+        line(ctx, &lengths, area, (span, top), zoom);
         ctx.set_stroke_style_str(&st.colour(SOLVED_RGB));
-        line(ctx, &[solved_at, solved_at], area, 1.0, top);
+        line(ctx, &[solved_at, solved_at], area, (1.0, top), zoom);
         ctx.set_line_width(2.0);
         ctx.set_stroke_style_str(&st.colour(MEAN_RGB));
-        line(ctx, &trailing_mean(&run.lengths, 100), area, span, top);
+        line(
+            ctx,
+            &trailing_mean(&run.lengths, 100),
+            area,
+            (span, top),
+            zoom,
+        );
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::thinned;
+
+    #[test]
+    fn a_long_line_keeps_each_pixel_columns_first_lowest_highest_and_last_point() {
+        // 1000 jagged points over 100 pixels at zoom 2: 200 columns of 5 points each.
+        let points: Vec<(f64, f64)> = (0..1000)
+            .map(|i| (f64::from(i) * 0.1, f64::from((i * 37) % 101)))
+            .collect();
+        let kept = thinned(points.iter().copied(), 2.0);
+        assert!(kept.len() <= 4 * 200, "{} points kept", kept.len());
+        assert!(kept.len() < points.len());
+        assert_eq!(kept.first(), points.first());
+        assert_eq!(kept.last(), points.last());
+        for column in 0..200 {
+            let of = |p: &&(f64, f64)| (p.0 * 2.0).floor() as usize == column;
+            let ys = |set: &[(f64, f64)]| {
+                let ys: Vec<f64> = set.iter().filter(of).map(|p| p.1).collect();
+                (
+                    ys.iter().copied().fold(f64::INFINITY, f64::min),
+                    ys.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+                )
+            };
+            assert_eq!(ys(&kept), ys(&points), "column {column}");
+        }
+        // Left to right, as the line is stroked.
+        assert!(kept.windows(2).all(|w| w[0].0 <= w[1].0));
+    }
+
+    #[test]
+    fn a_line_with_room_for_every_point_keeps_them_all() {
+        let points = [(0.0, 5.0), (3.0, 1.0), (6.0, 1.0), (9.0, 8.0)];
+        assert_eq!(thinned(points, 1.0), points);
+        assert_eq!(thinned([], 1.0), []);
     }
 }

@@ -79,7 +79,6 @@ pub struct Seeds {
     started_at: f64,
     took_ms: f64,
     drawn_at: f64,
-    version: u64,
 }
 
 impl Default for Seeds {
@@ -94,7 +93,6 @@ impl Default for Seeds {
             started_at: 0.0,
             took_ms: 0.0,
             drawn_at: f64::NEG_INFINITY,
-            version: 0,
         }
     }
 }
@@ -169,7 +167,6 @@ impl SeedsHandle {
                 return;
             }
             w.drawn_at = now;
-            w.version += 1;
             if finished && w.phase != Phase::Done {
                 (w.phase, w.took_ms, w.pool) = (Phase::Done, now - w.started_at, None);
             }
@@ -256,8 +253,8 @@ impl SeedsHandle {
                     <progress max="1" value={runs.map_or(0.0, SeedRuns::progress).to_string()} />
                 </label>
                 <p class="status" id="seeds-status" role="status">{ status }</p>
-                { grid(runs, Recipe::Lesson, s, w.version, columns) }
-                { grid(runs, Recipe::Improved, s, w.version, columns) }
+                { grid(runs, Recipe::Lesson, s, w.started_at, columns) }
+                { grid(runs, Recipe::Improved, s, w.started_at, columns) }
                 { code_panel(CodePanelProps {
                     id: "seeds-code".into(),
                     template: DQN_SEEDS.into(),
@@ -273,15 +270,29 @@ impl SeedsHandle {
 }
 
 /// One recipe's small multiples in rows of `columns`, their seeds' results in the canvas's
-/// accessible name.
+/// accessible name. `started_at` tells one training of the seeds from the next.
 fn grid(
     runs: Option<&SeedRuns>,
     recipe: Recipe,
     s: &Settings,
-    version: u64,
+    started_at: f64,
     columns: usize,
 ) -> Html {
     let mine = runs.map(|r| r.of(recipe)).unwrap_or_default();
+    // Redrawn only when this recipe's runs moved on (an episode, a run starting or ending):
+    // the lesson's recipe is over long before the improved one, and its grid then stays.
+    let moved: u64 = mine
+        .iter()
+        .map(|r| {
+            let stage = match r.state {
+                RunState::Waiting => 0,
+                RunState::Running => 1,
+                RunState::Done(_) => 2,
+            };
+            r.lengths.len() as u64 * 3 + stage
+        })
+        .sum();
+    let version = started_at.to_bits().wrapping_add(moved);
     // Before any seed runs, room for the empty chart's caption and message.
     let height = canvas_height(
         if mine.is_empty() {

@@ -19,7 +19,7 @@ use super::agent_table_view::agent_table_view;
 use super::compare_panel::CompareRuns;
 use super::files_panel::QFiles;
 use super::training_loop::{save, use_optimum_search, use_training_loop};
-use super::update_panel::QUpdatePanel;
+use super::update_panel::{QUpdatePanel, use_readable_update};
 use crate::draw::charts::q_learning::{draw_goal_counts, draw_returns};
 use crate::lessons::props::LessonProps;
 use crate::platform::{media, storage};
@@ -129,6 +129,8 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
     let table = l.table().cloned();
     drop(l);
 
+    let shown_update =
+        use_readable_update(view.update, (*mode == Mode::Animating).then_some(s.speed));
     let summary = view.summary(episodes);
     let agent_view = use_state(|| false);
     let on_agent_view = {
@@ -192,7 +194,7 @@ pub fn q_learning_lesson(props: &LessonProps) -> Html {
                     <div class="q-grid-and-numbers">
                         <LakeCanvas picture={view.picture.clone()} label={view.grid_label(&map)}
                             size={if map.cols() > 4 { 560 } else { 420 }} id="q-canvas" />
-                        <QUpdatePanel update={view.update} map={map.clone()} alpha={s.alpha} gamma={s.gamma} />
+                        <QUpdatePanel update={shown_update} map={map.clone()} alpha={s.alpha} gamma={s.gamma} />
                     </div>
                 }
                 <PlayControls label="Training" playing={running} play_label="Train"

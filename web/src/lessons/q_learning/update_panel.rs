@@ -5,6 +5,32 @@ use icepole::env::frozen_lake::Map;
 use icepole_lessons::q_learning::view::describe_update;
 use yew::prelude::*;
 
+use crate::platform::clock::now_ms;
+
+/// The least time between two updates the panel shows while training plays fast (ms): at a
+/// thousand steps a second, numbers that change every frame cannot be read, and writing them
+/// out sixty times a second took a quarter of the page's time per frame. The grid still draws
+/// every step.
+const READABLE_MS: f64 = 100.0;
+
+/// Steps per second above which the panel shows an update at most every [`READABLE_MS`].
+const READABLE_SPEED: u32 = 10;
+
+/// The update the panel shows: the latest, except while training plays faster than
+/// [`READABLE_SPEED`] steps a second (`playing_at`), when it moves on at most every
+/// [`READABLE_MS`]. Once training stops, the latest update shows at once.
+#[hook]
+pub fn use_readable_update(update: Option<QUpdate>, playing_at: Option<u32>) -> Option<QUpdate> {
+    let shown = use_mut_ref(|| (None, f64::NEG_INFINITY));
+    let mut shown = shown.borrow_mut();
+    let now = now_ms();
+    let fast = playing_at.is_some_and(|speed| speed > READABLE_SPEED);
+    if !fast || now - shown.1 >= READABLE_MS {
+        *shown = (update, now);
+    }
+    shown.0
+}
+
 /// Properties of [`QUpdatePanel`].
 #[derive(Properties, PartialEq)]
 pub struct QUpdatePanelProps {

@@ -107,6 +107,9 @@ pub struct SeedRuns {
     handed_out: usize,
     /// The run that ended last: the code panel lights the seed that has just landed.
     landed: Option<usize>,
+    /// Changes to each recipe's runs so far, in [`Recipe::ALL`]'s order (see
+    /// [`SeedRuns::changes_of`]).
+    changes: [u64; 2],
 }
 
 impl SeedRuns {
@@ -138,6 +141,7 @@ impl SeedRuns {
             order,
             handed_out: 0,
             landed: None,
+            changes: [0; 2],
         })
     }
 
@@ -147,6 +151,7 @@ impl SeedRuns {
         self.handed_out += 1;
         let run = &mut self.runs[index];
         run.state = RunState::Running;
+        self.changes[run.recipe as usize] += 1;
         Some((
             index,
             JobRequest::DqnSeed {
@@ -169,6 +174,7 @@ impl SeedRuns {
             run.state = RunState::Done(end);
             self.landed = Some(index);
         }
+        self.changes[run.recipe as usize] += 1;
         Ok(())
     }
 
@@ -177,7 +183,14 @@ impl SeedRuns {
         if let Some(run) = self.runs.get_mut(index) {
             run.state = RunState::Done(SeedEnd::Failed { why });
             self.landed = Some(index);
+            self.changes[run.recipe as usize] += 1;
         }
+    }
+
+    /// How many times `recipe`'s runs have changed (one started, took in a report, ended):
+    /// what it shows needs redrawing only when this moves.
+    pub fn changes_of(&self, recipe: Recipe) -> u64 {
+        self.changes[recipe as usize]
     }
 
     /// The run that ended last, if one has.
@@ -308,6 +321,43 @@ mod tests {
         assert_eq!(handed[1], (Recipe::Lesson, 5));
         assert_eq!(handed[5], (Recipe::Lesson, 7));
         assert!(s.runs().iter().all(|r| r.state == RunState::Running));
+    }
+
+    #[test]
+    fn each_recipe_counts_only_its_own_runs_changes() {
+        let mut s = SeedRuns::new(0, 1, &Overrides::default()).unwrap();
+        assert_eq!(s.changes_of(Recipe::Lesson), 0);
+        let (improved, _) = s.next_request().unwrap();
+        let (lesson, _) = s.next_request().unwrap();
+        assert_eq!(s.runs()[lesson].recipe, Recipe::Lesson);
+        assert_eq!(
+            (s.changes_of(Recipe::Lesson), s.changes_of(Recipe::Improved)),
+            (1, 1)
+        );
+        let report = SeedReport {
+            seed: 0,
+            first_episode: 0,
+            lengths: vec![12],
+            end: None,
+        };
+        s.apply(improved, report.clone()).unwrap();
+        s.fail(improved, "stopped".into());
+        assert_eq!(
+            (s.changes_of(Recipe::Lesson), s.changes_of(Recipe::Improved)),
+            (1, 3)
+        );
+        // A report that does not fit changes nothing.
+        assert!(
+            s.apply(
+                lesson,
+                SeedReport {
+                    first_episode: 5,
+                    ..report
+                }
+            )
+            .is_err()
+        );
+        assert_eq!(s.changes_of(Recipe::Lesson), 1);
     }
 
     #[test]

@@ -98,15 +98,15 @@ fn thinned(points: impl IntoIterator<Item = (f64, f64)>, zoom: f64) -> Vec<(f64,
 /// pixel.
 fn line(
     ctx: &CanvasRenderingContext2d,
-    values: &[f64],
+    values: impl IntoIterator<Item = f64>,
     (x, y, w, h): (f64, f64, f64, f64),
     (episodes, top): (f64, f64),
     zoom: f64,
 ) {
     let points = values
-        .iter()
+        .into_iter()
         .enumerate()
-        .map(|(e, &v)| (x + w * e as f64 / episodes, y + h - h * v.min(top) / top));
+        .map(|(e, v)| (x + w * e as f64 / episodes, y + h - h * v.min(top) / top));
     ctx.begin_path();
     for (i, (px, py)) in thinned(points, zoom).into_iter().enumerate() {
         if i == 0 {
@@ -171,16 +171,16 @@ pub fn draw_seed_grid(
         ctx.set_line_width(1.0);
         ctx.set_stroke_style_str(&st.ink(0.5));
         ctx.stroke_rect(area.0, area.1, area.2, area.3);
-        let lengths: Vec<f64> = run.lengths.iter().map(|&l| f64::from(l)).collect();
         ctx.set_stroke_style_str(&st.colour(EPISODE_RGB));
-        line(ctx, &lengths, area, (span, top), zoom);
+        let lengths = run.lengths.iter().map(|&l| f64::from(l));
+        line(ctx, lengths, area, (span, top), zoom);
         ctx.set_stroke_style_str(&st.colour(SOLVED_RGB));
-        line(ctx, &[solved_at, solved_at], area, (1.0, top), zoom);
+        line(ctx, [solved_at, solved_at], area, (1.0, top), zoom);
         ctx.set_line_width(2.0);
         ctx.set_stroke_style_str(&st.colour(MEAN_RGB));
         line(
             ctx,
-            &trailing_mean(&run.lengths, 100),
+            trailing_mean(&run.lengths, 100),
             area,
             (span, top),
             zoom,

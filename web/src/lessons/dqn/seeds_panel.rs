@@ -279,19 +279,9 @@ fn grid(
     columns: usize,
 ) -> Html {
     let mine = runs.map(|r| r.of(recipe)).unwrap_or_default();
-    // Redrawn only when this recipe's runs moved on (an episode, a run starting or ending):
-    // the lesson's recipe is over long before the improved one, and its grid then stays.
-    let moved: u64 = mine
-        .iter()
-        .map(|r| {
-            let stage = match r.state {
-                RunState::Waiting => 0,
-                RunState::Running => 1,
-                RunState::Done(_) => 2,
-            };
-            r.lengths.len() as u64 * 3 + stage
-        })
-        .sum();
+    // Redrawn only when this recipe's runs moved on: the lesson's recipe is over long before
+    // the improved one, and its grid then stays as drawn.
+    let moved = runs.map_or(0, |r| r.changes_of(recipe));
     let version = started_at.to_bits().wrapping_add(moved);
     // Before any seed runs, room for the empty chart's caption and message.
     let height = canvas_height(

@@ -11,5 +11,8 @@ if [ ! -x "$venv/bin/python" ] || ! "$venv/bin/python" -c 'import gymnasium, num
 fi
 out=target/python-exports
 rm -rf "$out"
-cargo run --quiet --locked -p icepole-lessons --example python_exports -- "$out"
+# Built for the whole workspace, as `cargo test --workspace` builds it (the same features), so
+# after the tests it is already there; `cargo run -p` would build it and the core again.
+cargo build --quiet --locked --workspace --example python_exports
+"${CARGO_TARGET_DIR:-target}/debug/examples/python_exports" "$out"
 "$venv/bin/python" scripts/check_python_exports.py "$out"

@@ -30,7 +30,11 @@ step "core builds without std" cargo build -p icepole --locked --no-default-feat
 step "cargo doc" env RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked
 step "cargo test" cargo test --workspace --locked
 step "python exports on gymnasium" scripts/check-python-exports.sh
-step "wasm-pack test: core" wasm-pack test --headless --chrome crates/icepole
+# The core's browser tests are draws and short episodes, quick unoptimised; the dev profile's
+# opt-level 3 for the core is for the native training tests, and compiling the core's test
+# targets with it for wasm32 took 88 s here against 11 s.
+step "wasm-pack test: core" wasm-pack test --headless --chrome crates/icepole \
+  --config 'profile.dev.package.icepole.opt-level=0'
 step "wasm-pack test: web" wasm-pack test --headless --chrome web
 step "trunk build --release" trunk build --release
 # The end-to-end tests check the page against the command line's runs (twenty DQN seeds among

@@ -37,11 +37,20 @@ step "wasm-pack test: core" wasm-pack test --headless --chrome crates/icepole \
   --config 'profile.dev.package.icepole.opt-level=0'
 step "wasm-pack test: web" wasm-pack test --headless --chrome web
 step "trunk build --release" trunk build --release
-# The end-to-end tests check the page against the command line's runs (twenty DQN seeds among
-# them): built for release, those take a minute, not the five a debug build's do.
+# The end-to-end tests check the page against the command line's runs: built for release, those
+# take seconds, not the minutes a debug build's do.
 step "release CLI" cargo build --release --locked -p icepole-cli
-step "end-to-end tests" env ICEPOLE_CLI=target/release/icepole \
-  bash -c 'cd tests && node --test --test-concurrency=1 --test-reporter=spec e2e/'
+# The tests that time the page (tests/harness.mjs's timingTest: a `[perf]` line, or a check of
+# the gaps between frames) run first, one at a time, so that nothing else competes for the
+# machine's two cores while they measure; then the others, two files at a time, since they
+# mostly wait on the page. The longer measurements are the browser benchmarks'
+# (scripts/bench-browser.sh), not this command's.
+e2e() { # concurrency timing|untimed [node --test options...]
+  (cd tests && ICEPOLE_E2E="$2" ICEPOLE_CLI=target/release/icepole node --test \
+    --test-concurrency="$1" --test-reporter=spec "${@:3}" e2e/)
+}
+step "end-to-end tests: timing" e2e 1 timing --test-name-pattern='^timing: '
+step "end-to-end tests: the rest" e2e 2 untimed
 
 printf '\n\033[1mAll checks passed in %ss:\033[0m\n' "$(($(date +%s) - started))"
 printf '%s\n' "${timings[@]}"

@@ -1,7 +1,7 @@
 // The end-to-end harness: serves the release build (dist/) on 127.0.0.1 under a sub-path, as a
 // course site would, drives Debian's Chromium headless through playwright-core, fails a test on
 // any console error or uncaught exception, and saves a screenshot of every page it visits.
-import { after } from 'node:test';
+import { after, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdir } from 'node:fs/promises';
 import { existsSync, statSync } from 'node:fs';
@@ -153,6 +153,20 @@ export async function seriousAxeViolations(page) {
     .map((v) => `${v.id} (${v.impact}): ${v.help} at ${v.nodes.map((n) => n.target.join(' ')).join(', ')}`);
 }
 
+/** The names of the tests that time the page ({@link timingTest}). */
+const TIMING = /^timing: /;
+
+/**
+ * A test that times the page (a `[perf]` line, or a check of the gaps between frames), named
+ * `timing: <name>`. The test command runs these one at a time, on a machine with nothing else
+ * to do (`--test-name-pattern='^timing: '`), and the others two files at a time, with
+ * ICEPOLE_E2E=untimed, which skips these (scripts/test.sh).
+ */
+export function timingTest(name, body) {
+  const skip = process.env.ICEPOLE_E2E === 'untimed' && 'timed on its own (scripts/test.sh)';
+  return test(`timing: ${name}`, { skip }, body);
+}
+
 /**
  * Reports a speed figure against its target and fails only past a sanity bound.
  *
@@ -160,8 +174,11 @@ export async function seriousAxeViolations(page) {
  * facts on a shared 2-core machine: the figure is printed as a `[perf]` line for the README,
  * the test fails when it is past `sanity` (a frozen page, a stalled loop), and
  * ICEPOLE_STRICT_TARGETS=1 makes the target itself binding, for a run on a quiet machine.
+ *
+ * Only a {@link timingTest} may call it.
  */
 export function speedTarget(t, label, measured, { target, sanity, unit, higherIsBetter = false }) {
+  assert.ok(TIMING.test(t.name), `"${t.name}" times the page: make it a timingTest`);
   const meets = (bound) => (higherIsBetter ? measured >= bound : measured <= bound);
   const line = `[perf] ${label}: ${measured.toFixed(1)} ${unit} (target ${higherIsBetter ? '>=' : '<='} ${target} ${unit}${meets(target) ? ', met' : ', NOT met'})`;
   t.diagnostic(line);

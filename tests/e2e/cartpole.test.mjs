@@ -4,7 +4,7 @@
 // serious.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, timingTest } from '../harness.mjs';
 
 // Start the server and the browser here, at the top level, so the harness's `after` hooks
 // belong to the whole file rather than to the first test (which would close the browser
@@ -99,7 +99,7 @@ test('a random agent fails fast, its lengths are charted, and the seed replays t
   assert.equal(summaries[0], summaries[1], 'the same seed gives the same episodes');
 });
 
-test('the random agent plays at 50 Hz while drawing keeps 55 fps', async (t) => {
+timingTest('the random agent plays at 50 Hz while drawing keeps 55 fps', async (t) => {
   await withApp(t, '?lesson=cartpole&seed=3', async ({ page }) => {
     await openCartPole(page);
     await page.getByRole('button', { name: 'Play random agent' }).click();

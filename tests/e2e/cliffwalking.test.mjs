@@ -11,7 +11,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, repoRoot, icepoleCli } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, repoRoot, icepoleCli, timingTest } from '../harness.mjs';
 
 // Start the server and the browser at the top level, so their `after` hooks close them when
 // the whole file is done rather than after the first test.
@@ -152,7 +152,7 @@ const DESCRIBE = {
   'no-goal': 'round in circles, never to the goal',
 };
 
-test('three agents x 20 seeds race within a second without freezing the page', async (t) => {
+timingTest('three agents x 20 seeds race within a second without freezing the page', async (t) => {
   await withApp(t, LESSON, async ({ page, screenshot }) => {
     await waitForApp(page);
     assert.match(await page.locator('#cliff-status').innerText(),
@@ -219,7 +219,7 @@ test('the race in workers gives the command line\'s numbers, and workers=0 the s
   }
 });
 
-test('timing: the race in workers against the main thread (workers=0), three races each', async (t) => {
+timingTest('the race in workers against the main thread (workers=0), three races each', async (t) => {
   const median = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
   for (const workers of [true, false]) {
     const name = workers ? 'in workers' : 'on the main thread (workers=0)';

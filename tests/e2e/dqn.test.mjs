@@ -7,7 +7,7 @@ import assert from 'node:assert/strict';
 import { writeFile, mkdtemp } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, timingTest } from '../harness.mjs';
 
 // Start the server and the browser here, at the top level, so the harness's `after` hooks
 // belong to the whole file rather than to the first test (which would close the browser
@@ -73,7 +73,7 @@ async function trainUntilSolved(page, limitMs) {
 
 let firstLog;
 
-test('the improved recipe solves CartPole-v0 in 10 s at 55 fps, drawing every 10th episode', async (t) => {
+timingTest('the improved recipe solves CartPole-v0 in 10 s at 55 fps, drawing every 10th episode', async (t) => {
   await withApp(t, SOLVE_URL, async ({ page }) => {
     await openDqn(page);
     const run = await trainUntilSolved(page, 60_000);

@@ -5,7 +5,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, timingTest } from '../harness.mjs';
 
 // Start the server and the browser at the top level, so their `after` hooks close them when
 // the whole file is done rather than after the first test.
@@ -172,7 +172,7 @@ test('the three-state MDP: values on the diagram and the backup of the state cho
   });
 });
 
-test('gamma = 1: the core converges, refuses, or runs out of budget, and the page says which', async (t) => {
+timingTest('gamma = 1: the core converges, refuses, or runs out of budget, and the page says which', async (t) => {
   await withApp(t, '?lesson=planning&seed=0&problem=mdp&gamma=1', async ({ page }) => {
     await waitForApp(page);
     assert.match(await status(page), /^The core refuses to plan here: with gamma = 1 the sum of rewards has no end here/);

@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, timingTest } from '../harness.mjs';
 
 // Start the server and the browser at the top level, so their `after` hooks close them when
 // the whole file is done rather than after the first test.
@@ -36,7 +36,7 @@ async function trainFast(page, episodes) {
   }, episodes);
 }
 
-test('fast mode trains 2000 episodes within half a second and the charts change', async (t) => {
+timingTest('fast mode trains 2000 episodes within half a second and the charts change', async (t) => {
   await withApp(t, RUN, async ({ page, screenshot }) => {
     await waitForApp(page);
     const before = await canvasHash(page, 'returns-chart');
@@ -69,7 +69,7 @@ test('a shared URL reproduces the run exactly', async (t) => {
   assert.equal(summaries[1], summaries[0]);
 });
 
-test('training with drawing keeps 55 frames per second or more', async (t) => {
+timingTest('training with drawing keeps 55 frames per second or more', async (t) => {
   await withApp(t, '?lesson=qlearning&seed=3&slippery=1&speed=1000&episodes=20000', async ({ page }) => {
     await waitForApp(page);
     await page.getByRole('button', { name: 'Train' }).click();

@@ -4,7 +4,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { withApp, waitForApp, noticesText, appBaseUrl, browser } from '../harness.mjs';
+import { withApp, waitForApp, noticesText, appBaseUrl, browser, timingTest } from '../harness.mjs';
 
 await appBaseUrl();
 await browser();
@@ -32,7 +32,7 @@ const FRAME_BUDGET_MS = 250;
 
 const hugeMap = `S${'F'.repeat(49_999)}${','.repeat(49_999)}`;
 
-test('a huge typed map is refused with the limit, and the lake still works', async (t) => {
+timingTest('a huge typed map is refused with the limit, and the lake still works', async (t) => {
   await withApp(t, '?lesson=frozenlake&seed=1', async ({ page }) => {
     await waitForApp(page);
     await page.getByLabel('Map').selectOption('typed');
@@ -51,7 +51,7 @@ test('a huge typed map is refused with the limit, and the lake still works', asy
   });
 });
 
-test('the largest map the limits allow round-trips through the field and the link', async (t) => {
+timingTest('the largest map the limits allow round-trips through the field and the link', async (t) => {
   const rows = Array.from({ length: 64 }, (_, r) => {
     const row = 'F'.repeat(64).split('');
     if (r === 0) row[0] = 'S';
@@ -73,7 +73,7 @@ test('the largest map the limits allow round-trips through the field and the lin
   });
 });
 
-test('gamma 1 on a long slippery lake: the optimum is searched in slices and says it is an estimate', async (t) => {
+timingTest('gamma 1 on a long slippery lake: the optimum is searched in slices and says it is an estimate', async (t) => {
   const map = `S${'F'.repeat(62)}G,${'H'.repeat(64)}`;
   await withApp(t, `?lesson=qlearning&seed=3&slippery=1&gamma=1&map=${map}`, async ({ page }) => {
     await waitForApp(page);
@@ -88,7 +88,7 @@ test('gamma 1 on a long slippery lake: the optimum is searched in slices and say
   });
 });
 
-test('gamma 1 on the never-ending MDP says there is no finite value, at once', async (t) => {
+timingTest('gamma 1 on the never-ending MDP says there is no finite value, at once', async (t) => {
   await withApp(t, '?lesson=mdp&seed=4&gamma=1', async ({ page }) => {
     await waitForApp(page);
     assert.ok(await worstFrameGap(page, 800) < FRAME_BUDGET_MS);

@@ -2,7 +2,7 @@
 // mode, the Share panel, replaceState on change, the phone layout and the render time.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { withApp, waitForApp, noticesText, seriousAxeViolations, appBaseUrl, browser, speedTarget } from '../harness.mjs';
+import { withApp, waitForApp, noticesText, seriousAxeViolations, appBaseUrl, browser, speedTarget, timingTest } from '../harness.mjs';
 
 // Start the server and the browser at the top level, so their `after` hooks close them when
 // the whole file is done rather than after the first test.
@@ -83,7 +83,7 @@ test('changing a control rewrites the URL without a new history entry', async (t
 });
 
 for (const lesson of ['mdp', 'frozenlake', 'planning', 'qlearning', 'cliffwalking']) {
-  test(`the ${lesson} lesson renders within a second and fits a 360 px phone`, async (t) => {
+  timingTest(`the ${lesson} lesson renders within a second and fits a 360 px phone`, async (t) => {
     await withApp(t, `?lesson=${lesson}&seed=2`, async ({ page }) => {
       await page.waitForSelector('.lesson-body');
       const ms = await page.evaluate(() => performance.now());

@@ -22,9 +22,6 @@ export async function pageRuns(page) {
   }));
 }
 
-/** How many training workers the page has alive (its root element's data-training-workers). */
-export const liveWorkers = (page) => page.evaluate(() => Number(document.documentElement.dataset.trainingWorkers ?? 0));
-
 /** Waits for the DQN lesson and its survival chart. */
 export async function openDqn(page) {
   await waitForApp(page);

@@ -144,6 +144,18 @@ export async function waitForApp(page) {
   }, null, { timeout: 10_000 });
 }
 
+/** A cheap fingerprint of the pixels of the canvas with the id `id`. */
+export const canvasHash = (page, id) => page.evaluate((id) => {
+  const c = document.getElementById(id);
+  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+  let h = 0;
+  for (let i = 0; i < d.length; i += 7) h = (h * 31 + d[i]) >>> 0;
+  return h;
+}, id);
+
+/** How many training workers the page has alive (its root element's data-training-workers). */
+export const liveWorkers = (page) => page.evaluate(() => Number(document.documentElement.dataset.trainingWorkers ?? 0));
+
 /** Runs axe-core in the page and returns the serious and critical violations. */
 export async function seriousAxeViolations(page) {
   await page.addScriptTag({ path: path.join(here, 'node_modules/axe-core/axe.min.js') });

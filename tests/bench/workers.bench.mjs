@@ -8,8 +8,8 @@
 // Run by scripts/bench-browser.sh. ICEPOLE_DQN_SEEDS narrows the solving seeds (`500,503` or
 // `500-502`); ICEPOLE_BENCH_SEED sets the first of the ten seeds (0 by default, the lesson's).
 import assert from 'node:assert/strict';
-import { withApp, appBaseUrl, browser, speedTarget, timingTest } from '../harness.mjs';
-import { cliRuns, pageRuns, liveWorkers, openDqn, trainSeeds, trainUntilSolved } from '../dqn-seeds.mjs';
+import { withApp, appBaseUrl, browser, speedTarget, timingTest, liveWorkers } from '../harness.mjs';
+import { cliRuns, pageRuns, openDqn, trainSeeds, trainUntilSolved } from '../dqn-seeds.mjs';
 
 await appBaseUrl();
 await browser();

@@ -11,7 +11,7 @@ import { execFileSync } from 'node:child_process';
 import { existsSync } from 'node:fs';
 import { readFile } from 'node:fs/promises';
 import path from 'node:path';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, repoRoot, icepoleCli, timingTest } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, repoRoot, icepoleCli, timingTest, canvasHash, liveWorkers } from '../harness.mjs';
 
 // Start the server and the browser at the top level, so their `after` hooks close them when
 // the whole file is done rather than after the first test.
@@ -19,15 +19,6 @@ await appBaseUrl();
 await browser();
 
 const LESSON = '?lesson=cliffwalking&seed=0';
-
-/** A cheap fingerprint of a canvas's pixels. */
-const canvasHash = (page, id) => page.evaluate((id) => {
-  const c = document.getElementById(id);
-  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-  let h = 0;
-  for (let i = 0; i < d.length; i += 7) h = (h * 31 + d[i]) >>> 0;
-  return h;
-}, id);
 
 /**
  * Presses Train and resolves to `{ ms, firstMs, longestFrame, midHash, mostWorkers }`: the wall
@@ -70,8 +61,6 @@ async function train(page) {
     return { ms: performance.now() - t0, firstMs, longestFrame, midHash, mostWorkers };
   });
 }
-
-const liveWorkers = (page) => page.evaluate(() => Number(document.documentElement.dataset.trainingWorkers ?? 0));
 
 /** Waits until no training worker is alive (a worker ends when its last run has reported). */
 const noWorkerLeft = (page) => page.waitForFunction(() => Number(document.documentElement.dataset.trainingWorkers ?? 0) === 0, null, { timeout: 5_000 });

@@ -5,7 +5,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, timingTest } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, timingTest, canvasHash } from '../harness.mjs';
 
 // Start the server and the browser at the top level, so their `after` hooks close them when
 // the whole file is done rather than after the first test.
@@ -14,15 +14,6 @@ await browser();
 
 const SLIPPERY = '?lesson=planning&seed=0&map=4x4&slippery=1&gamma=0.95';
 const FIRM = '?lesson=planning&seed=0&map=4x4&slippery=0&gamma=0.95';
-
-/** A cheap fingerprint of a canvas's pixels. */
-const canvasHash = (page, id) => page.evaluate((id) => {
-  const c = document.getElementById(id);
-  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-  let h = 0;
-  for (let i = 0; i < d.length; i += 7) h = (h * 31 + d[i]) >>> 0;
-  return h;
-}, id);
 
 const step = (page) => page.getByRole('button', { name: 'Step', exact: true }).click();
 const status = (page) => page.locator('#plan-status').innerText();

@@ -3,7 +3,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { readFile } from 'node:fs/promises';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, timingTest } from '../harness.mjs';
+import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, timingTest, canvasHash } from '../harness.mjs';
 
 // Start the server and the browser at the top level, so their `after` hooks close them when
 // the whole file is done rather than after the first test.
@@ -11,15 +11,6 @@ await appBaseUrl();
 await browser();
 
 const RUN = '?lesson=qlearning&seed=7&map=4x4&slippery=1&alpha=0.1&gamma=0.95&episodes=2000';
-
-/** A cheap fingerprint of a canvas's pixels. */
-const canvasHash = (page, id) => page.evaluate((id) => {
-  const c = document.getElementById(id);
-  const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
-  let h = 0;
-  for (let i = 0; i < d.length; i += 7) h = (h * 31 + d[i]) >>> 0;
-  return h;
-}, id);
 
 /** Clicks Fast and resolves to the wall time until every episode has run. */
 async function trainFast(page, episodes) {

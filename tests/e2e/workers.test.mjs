@@ -8,8 +8,8 @@
 // The live workers are counted by the page's root element's data-training-workers attribute.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { withApp, appBaseUrl, browser, speedTarget, seriousAxeViolations, timingTest } from '../harness.mjs';
-import { cliRuns, pageRuns, liveWorkers, openDqn, setSeedCount, trainSeeds } from '../dqn-seeds.mjs';
+import { withApp, appBaseUrl, browser, speedTarget, seriousAxeViolations, timingTest, liveWorkers } from '../harness.mjs';
+import { cliRuns, pageRuns, openDqn, setSeedCount, trainSeeds } from '../dqn-seeds.mjs';
 
 await appBaseUrl();
 await browser();

@@ -9,7 +9,7 @@
 // `500-502`); ICEPOLE_BENCH_SEED sets the first of the ten seeds (0 by default, the lesson's).
 import assert from 'node:assert/strict';
 import { withApp, appBaseUrl, browser, speedTarget, timingTest, liveWorkers } from '../harness.mjs';
-import { cliRuns, pageRuns, openDqn, trainSeeds, trainUntilSolved } from '../dqn-seeds.mjs';
+import { cliRuns, pageRuns, openDqn, trainSeeds, trainUntilSolved } from '../dqn-runs.mjs';
 
 await appBaseUrl();
 await browser();
@@ -41,7 +41,7 @@ timingTest('ten seeds of each recipe in workers: the command line\'s results, wi
   await withApp(t, `?lesson=dqn&seed=${seed}`, async ({ page }) => {
     await openDqn(page);
     const run = await trainSeeds(page, 300_000);
-    assert.ok(run.done, 'every seed finished');
+    assert.ok(run.finished, 'every seed finished');
     console.log(`[perf] ten seeds: worst frame gap ${run.worstGapMs.toFixed(0)} ms`);
     speedTarget(t, '10 seeds of each DQN recipe in workers, wall time', run.wallMs / 1000, { target: 40, sanity: 300, unit: 's' });
     speedTarget(t, '10 seeds of each DQN recipe in workers, frame rate', run.fps, { target: 55, sanity: 20, unit: 'fps', higherIsBetter: true });
@@ -57,7 +57,9 @@ timingTest('the improved recipe solves each of seeds 500-509 (or ICEPOLE_DQN_SEE
     const after = cli.runs.get(`improved:${seed}`).split(':')[0];
     await withApp(t, `?lesson=dqn&seed=${seed}&recipe=improved&draw_every=10`, async ({ page }) => {
       await openDqn(page);
-      const seconds = (await trainUntilSolved(page)) / 1000;
+      const run = await trainUntilSolved(page, 180_000);
+      assert.ok(run.finished, 'solved');
+      const seconds = run.wallMs / 1000;
       walls.push(seconds);
       console.log(`[perf] seed ${seed}: the command line's run took ${cli.seconds.toFixed(1)} s wall, ${(seconds / cli.seconds).toFixed(2)}x`);
       speedTarget(t, `DQN improved recipe, seed ${seed}, wall time to solve in a worker`, seconds, { target: 10, sanity: 120, unit: 's' });
@@ -73,7 +75,9 @@ timingTest('without workers (workers=0) the improved recipe solves seed 5 on the
   const after = cli.runs.get('improved:5').split(':')[0];
   await withApp(t, '?lesson=dqn&seed=5&recipe=improved&draw_every=10&workers=0', async ({ page }) => {
     await openDqn(page);
-    const seconds = (await trainUntilSolved(page)) / 1000;
+    const run = await trainUntilSolved(page, 180_000);
+    assert.ok(run.finished, 'solved');
+    const seconds = run.wallMs / 1000;
     console.log(`[perf] seed 5 on the main thread: the command line's run took ${cli.seconds.toFixed(1)} s wall, ${(seconds / cli.seconds).toFixed(2)}x`);
     speedTarget(t, 'DQN improved recipe on the main thread (workers=0), wall time to solve', seconds, { target: 20, sanity: 120, unit: 's' });
     assert.match(await page.locator('.dqn-log').innerText(), new RegExp(`Solved after ${after} trials`));

@@ -7,7 +7,8 @@ import assert from 'node:assert/strict';
 import { writeFile, mkdtemp } from 'node:fs/promises';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
-import { withApp, waitForApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, timingTest } from '../harness.mjs';
+import { withApp, seriousAxeViolations, appBaseUrl, browser, speedTarget, timingTest } from '../harness.mjs';
+import { openDqn, trainUntilSolved } from '../dqn-runs.mjs';
 
 // Start the server and the browser here, at the top level, so the harness's `after` hooks
 // belong to the whole file rather than to the first test (which would close the browser
@@ -23,11 +24,6 @@ const SOLVED_AFTER = 74;
 const SOLVE_TARGET_MS = Number(process.env.ICEPOLE_DQN_SOLVE_MS ?? 10_000);
 const SOLVE_URL = `?lesson=dqn&seed=${SEED}&recipe=improved&draw_every=10`;
 
-async function openDqn(page) {
-  await waitForApp(page);
-  await page.waitForSelector('.dqn-lesson canvas.survival', { timeout: 5_000 });
-}
-
 /** How many pixels of `selector`'s canvas have (nearly) the colour `rgb`. */
 function countColour(page, selector, rgb) {
   return page.evaluate(([selector, [r, g, b]]) => {
@@ -42,44 +38,15 @@ function countColour(page, selector, rgb) {
   }, [selector, rgb]);
 }
 
-/**
- * Clicks Train, then records requestAnimationFrame timestamps until the log says the run
- * is solved (or `limitMs` passes). Returns the wall time, the frame rate and the worst gap.
- */
-async function trainUntilSolved(page, limitMs) {
-  const started = page.evaluate((limitMs) => new Promise((resolve) => {
-    const stamps = [];
-    const log = document.querySelector('.dqn-log');
-    const t0 = performance.now();
-    document.querySelector('.dqn-lesson .controls button').click();
-    const tick = (t) => {
-      stamps.push(t);
-      const solved = /Solved after \d+ trials/.test(log.textContent);
-      if (solved || t - t0 > limitMs) {
-        const gaps = stamps.slice(1).map((s, i) => s - stamps[i]);
-        resolve({
-          solved,
-          wallMs: t - t0,
-          fps: (stamps.length - 1) / ((stamps.at(-1) - stamps[0]) / 1000),
-          worstGapMs: Math.max(...gaps),
-          slowFrames: gaps.filter((g) => g > 1000 / 30).length,
-        });
-      } else requestAnimationFrame(tick);
-    };
-    requestAnimationFrame(tick);
-  }), limitMs);
-  return started;
-}
-
 let firstLog;
 
 timingTest('the improved recipe solves CartPole-v0 in 10 s at 55 fps, drawing every 10th episode', async (t) => {
   await withApp(t, SOLVE_URL, async ({ page }) => {
     await openDqn(page);
     const run = await trainUntilSolved(page, 60_000);
-    t.diagnostic(`solved=${run.solved} wall=${(run.wallMs / 1000).toFixed(2)} s fps=${run.fps.toFixed(1)} worst gap=${run.worstGapMs.toFixed(1)} ms`);
+    t.diagnostic(`solved=${run.finished} wall=${(run.wallMs / 1000).toFixed(2)} s fps=${run.fps.toFixed(1)} worst gap=${run.worstGapMs.toFixed(1)} ms`);
     firstLog = await page.locator('.dqn-log').innerText();
-    assert.ok(run.solved, 'the improved recipe should solve CartPole-v0');
+    assert.ok(run.finished, 'the improved recipe should solve CartPole-v0');
     speedTarget(t, 'DQN improved recipe, wall time to solve', run.wallMs / 1000, { target: SOLVE_TARGET_MS / 1000, sanity: 60, unit: 's' });
     speedTarget(t, 'DQN training, frame rate', run.fps, { target: 55, sanity: 20, unit: 'fps', higherIsBetter: true });
     const log = await page.locator('.dqn-log').innerText();
@@ -109,7 +76,7 @@ test('the same seed and settings give the same run', async (t) => {
   await withApp(t, SOLVE_URL, async ({ page }) => {
     await openDqn(page);
     const run = await trainUntilSolved(page, 60_000);
-    assert.ok(run.solved);
+    assert.ok(run.finished);
     const log = await page.locator('.dqn-log').innerText();
     assert.match(log, new RegExp(`Solved after ${SOLVED_AFTER} trials`));
     if (firstLog !== undefined) assert.equal(log, firstLog);

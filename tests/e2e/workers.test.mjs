@@ -9,7 +9,7 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { withApp, appBaseUrl, browser, speedTarget, seriousAxeViolations, timingTest, liveWorkers } from '../harness.mjs';
-import { cliRuns, pageRuns, openDqn, setSeedCount, trainSeeds } from '../dqn-seeds.mjs';
+import { cliRuns, pageRuns, openDqn, setSeedCount, trainSeeds } from '../dqn-runs.mjs';
 
 await appBaseUrl();
 await browser();
@@ -51,8 +51,8 @@ timingTest('the seeds of each recipe give the command line\'s results, and the t
     await openDqn(page);
     await setSeedCount(page, count);
     const run = await trainSeeds(page, 180_000);
-    t.diagnostic(`done=${run.done} wall=${(run.wallMs / 1000).toFixed(1)} s fps=${run.fps.toFixed(1)} worst gap=${run.worstGapMs.toFixed(0)} ms`);
-    assert.ok(run.done, 'every seed finished');
+    t.diagnostic(`done=${run.finished} wall=${(run.wallMs / 1000).toFixed(1)} s fps=${run.fps.toFixed(1)} worst gap=${run.worstGapMs.toFixed(0)} ms`);
+    assert.ok(run.finished, 'every seed finished');
     speedTarget(t, `${count} seeds of each DQN recipe in workers, frame rate`, run.fps, { target: 55, sanity: 20, unit: 'fps', higherIsBetter: true });
     const got = await pageRuns(page);
     assert.deepEqual(got, expected, 'each seed as the command line trains it');

@@ -1,6 +1,6 @@
 // The DQN lesson's runs as the end-to-end tests and the browser benchmarks both read them: the
-// command line's runs, the page's finished seeds in the same form, and the page's training
-// driven from inside the page, so that its clock and frames are the page's own.
+// command line's runs, the page's finished seeds in the same form, and the page's training,
+// driven from inside the page so that its clock and frames are the page's own.
 import { execFileSync } from 'node:child_process';
 import { waitForApp, icepoleCli } from './harness.mjs';
 
@@ -35,23 +35,31 @@ export async function setSeedCount(page, count) {
 }
 
 /**
- * Clicks the seeds' Train button and records frames until every seed is over (or `limitMs`).
- * Resolves to `{ done, wallMs, fps, worstGapMs }`.
+ * Clicks a Train button and records the page's frames until its run is over, or `limitMs`
+ * passes: the seeds panel's (`seeds`: every seed done) or the lesson's own (`lesson`: the log
+ * says solved). The clock and the frames are the page's own. Resolves to
+ * `{ finished, wallMs, fps, worstGapMs }`.
  */
-export async function trainSeeds(page, limitMs) {
-  return page.evaluate((limitMs) => new Promise((resolve) => {
-    const section = document.querySelector('.dqn-seeds');
-    const start = [...section.querySelectorAll('button')].find((b) => b.textContent.startsWith('Train'));
+function trainRecordingFrames(page, which, limitMs) {
+  return page.evaluate(([which, limitMs]) => new Promise((resolve) => {
+    const seeds = document.querySelector('.dqn-seeds');
+    const log = document.querySelector('.dqn-log');
+    const start = which === 'seeds'
+      ? [...seeds.querySelectorAll('button')].find((b) => b.textContent.startsWith('Train'))
+      : document.querySelector('.dqn-lesson .controls button');
+    const finished = which === 'seeds'
+      ? () => seeds.dataset.phase === 'done'
+      : () => /Solved after \d+ trials/.test(log.textContent);
     const stamps = [];
     const t0 = performance.now();
     start.click();
     const tick = (t) => {
       stamps.push(t);
-      const done = section.dataset.phase === 'done';
-      if (done || t - t0 > limitMs) {
+      const over = finished();
+      if (over || t - t0 > limitMs) {
         const gaps = stamps.slice(1).map((s, i) => s - stamps[i]);
         resolve({
-          done,
+          finished: over,
           wallMs: t - t0,
           fps: (stamps.length - 1) / ((stamps.at(-1) - stamps[0]) / 1000),
           worstGapMs: Math.max(...gaps),
@@ -59,16 +67,11 @@ export async function trainSeeds(page, limitMs) {
       } else requestAnimationFrame(tick);
     };
     requestAnimationFrame(tick);
-  }), limitMs);
+  }), [which, limitMs]);
 }
 
-/** Clicks the lesson's own Train button and resolves to the milliseconds until its log says solved. */
-export async function trainUntilSolved(page) {
-  return page.evaluate(() => new Promise((resolve) => {
-    const log = document.querySelector('.dqn-log');
-    const t0 = performance.now();
-    [...document.querySelectorAll('.dqn-lesson .controls button')][0].click();
-    const tick = () => (/Solved after \d+ trials/.test(log.textContent) ? resolve(performance.now() - t0) : requestAnimationFrame(tick));
-    tick();
-  }));
-}
+/** Trains the seeds panel's seeds of both recipes ({@link trainRecordingFrames}). */
+export const trainSeeds = (page, limitMs) => trainRecordingFrames(page, 'seeds', limitMs);
+
+/** Trains the lesson's own run until its log says solved ({@link trainRecordingFrames}). */
+export const trainUntilSolved = (page, limitMs) => trainRecordingFrames(page, 'lesson', limitMs);

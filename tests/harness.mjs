@@ -1,6 +1,7 @@
 // The end-to-end harness: serves the release build (dist/) on 127.0.0.1 under a sub-path, as a
 // course site would, drives Debian's Chromium headless through playwright-core, fails a test on
-// any console error or uncaught exception, and saves a screenshot of every page it visits.
+// any console error or uncaught exception, and saves a screenshot of the page a test failed on
+// (of every page it visits with ICEPOLE_SCREENSHOTS=all).
 import { after, test } from 'node:test';
 import assert from 'node:assert/strict';
 import { mkdir } from 'node:fs/promises';
@@ -79,7 +80,7 @@ function screenshotName(t, suffix) {
 
 /**
  * Opens the app at `query` (for example `?lesson=frozenlake&seed=3`) in a new page, runs `body`
- * with it, then saves a screenshot and fails the test on any console error or page error.
+ * with it, then fails the test on any console error or page error (keeping a screenshot of it).
  *
  * `body` receives `{ page, url, errors, screenshot(label) }`; set `options.viewport` and
  * `options.deviceScaleFactor` to test a phone or a projector, `options.allowConsoleErrors` to a
@@ -116,17 +117,24 @@ export async function withApp(t, query, body, options = {}) {
   });
   await mkdir(screenshotDir, { recursive: true });
   let shots = 0;
-  const screenshot = async (label = '') => {
+  const capture = async (label = '') => {
     shots += 1;
     const name = screenshotName(t, label ? `-${label}` : shots > 1 ? `-${shots}` : '');
     await page.screenshot({ path: path.join(screenshotDir, `${name}.png`), fullPage: true });
   };
+  // A full-page screenshot takes about a second here, and a passing test's is only looked at in
+  // review: by default only the page a test failed on is kept, and ICEPOLE_SCREENSHOTS=all keeps
+  // every page and every state a test names.
+  const everyShot = process.env.ICEPOLE_SCREENSHOTS === 'all';
+  const screenshot = (label) => (everyShot ? capture(label) : Promise.resolve());
   const url = `${base}${query ?? ''}`;
+  let passed = false;
   try {
     await page.goto(url, { waitUntil: 'load' });
     await body({ page, url, base, errors, screenshot });
+    passed = errors.length === 0;
   } finally {
-    await screenshot('final').catch(() => {});
+    if (!passed || everyShot) await capture('final').catch(() => {});
     await context.close();
   }
   assert.deepEqual(errors, [], 'the page logged errors');

@@ -22,24 +22,57 @@ step "install tools" scripts/install-tools.sh
 step "cargo fmt --check" cargo fmt --all --check
 # No module may import one that imports it back (the checker first checks itself).
 step "module cycles" bash -c 'python3 scripts/check-module-cycles.py --self-test && python3 scripts/check-module-cycles.py'
-step "clippy (native)" cargo clippy --workspace --all-targets --locked -- -D warnings
-step "clippy (wasm32)" cargo clippy -p icepole -p icepole-web -p icepole-worker --all-targets --locked \
-  --target wasm32-unknown-unknown -- -D warnings
+# Clippy lints the workspace's crates as they compile for the tests, natively and for wasm32.
+# `cargo clippy` is clippy-driver standing in for rustc on the workspace's crates of a check
+# build, a build of its own: it checked every dependency again, 105-133 s natively and 90-115 s
+# for wasm32 here. The same driver on the test builds lints the crates each build selects, code
+# that fails a lint does not compile, and the checks below cover the targets they leave out.
+linted() { RUSTC_WORKSPACE_WRAPPER="$(rustup which clippy-driver)" CLIPPY_ARGS=-Dwarnings "$@"; }
+# For wasm32, what the browser tests' builds leave out: the core's benches and the worker crate
+# (the web crate's build compiles it as a dependency, which clippy-driver does not lint).
+step "clippy (wasm32): the core's benches, the worker" cargo clippy -p icepole -p icepole-worker \
+  --all-targets --locked --target wasm32-unknown-unknown -- -D warnings
 # wasm32v1-none has no std at all: the core building there proves no std crept in.
 step "core builds without std" cargo build -p icepole --locked --no-default-features --target wasm32v1-none
 step "cargo doc" env RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked
-step "cargo test" cargo test --workspace --locked
-step "python exports on gymnasium" scripts/check-python-exports.sh
-# The core's browser tests are draws and short episodes, quick unoptimised; the dev profile's
-# opt-level 3 for the core is for the native training tests, and compiling the core's test
-# targets with it for wasm32 took 88 s here against 11 s.
-step "wasm-pack test: core" wasm-pack test --headless --chrome crates/icepole \
+# `--benches`: the one kind of target `cargo clippy --all-targets` checks and `cargo test` does
+# not build.
+native_clippy_and_tests() {
+  linted cargo test --workspace --locked --benches --no-run
+  linted cargo test --workspace --locked
+}
+step "clippy (native) and cargo test" native_clippy_and_tests
+# With the same driver as the test build, or cargo would compile the workspace's crates again.
+step "python exports on gymnasium" linted scripts/check-python-exports.sh
+# The browser tests are draws, short episodes and a few hundred updates, quick with the core
+# unoptimised; the dev profile's opt-level 3 for the core is for the native training tests.
+# Compiling the core's wasm32 test targets with it took 88 s here against 11 s, and the web
+# crate's step then compiled the core a second time, 20 s more.
+step "clippy (wasm32) and wasm-pack test: core" linted wasm-pack test --headless --chrome \
+  crates/icepole --config 'profile.dev.package.icepole.opt-level=0'
+step "clippy (wasm32) and wasm-pack test: web" linted wasm-pack test --headless --chrome web \
   --config 'profile.dev.package.icepole.opt-level=0'
-step "wasm-pack test: web" wasm-pack test --headless --chrome web
-step "trunk build --release" trunk build --release
 # The end-to-end tests check the page against the command line's runs: built for release, those
-# take seconds, not the minutes a debug build's do.
-step "release CLI" cargo build --release --locked -p icepole-cli
+# take seconds, not the minutes a debug build's do. It builds beside trunk, whose last minute and
+# a half is wasm-opt on one core (the second bundle), leaving the other one idle.
+trunk_and_release_cli() {
+  local log pid
+  log=$(mktemp)
+  cargo build --release --locked -p icepole-cli >"$log" 2>&1 &
+  pid=$!
+  if ! trunk build --release; then
+    kill "$pid" 2>/dev/null || true
+    return 1
+  fi
+  printf '\n\033[1m--> release CLI (built beside trunk)\033[0m\n'
+  if ! wait "$pid"; then
+    cat "$log"
+    return 1
+  fi
+  tail -n 1 "$log"
+  rm -f "$log"
+}
+step "trunk build --release, and the release CLI" trunk_and_release_cli
 # The tests that time the page (tests/harness.mjs's timingTest: a `[perf]` line, or a check of
 # the gaps between frames) run first, one at a time, so that nothing else competes for the
 # machine's two cores while they measure; then the others, two files at a time, since they

@@ -21,10 +21,10 @@ mod update_workload;
 
 use update_workload::{BATCHES, UpdateWorkload};
 
-/// Work per timing, divided in a debug build: there the figures mean nothing, and a full run
-/// blocks the page long enough (10 s and more under load) for the test runner's WebDriver
-/// calls to time out.
-const WORK_DIVISOR: usize = if cfg!(debug_assertions) { 10 } else { 1 };
+/// Work per timing, divided in a debug build: there the figures mean nothing (the test command
+/// builds the core unoptimised for the browser), the test only checks that the updates learn,
+/// and a full run blocks the page long enough for the test runner's WebDriver calls to time out.
+const WORK_DIVISOR: usize = if cfg!(debug_assertions) { 100 } else { 1 };
 
 fn now() -> f64 {
     web_sys::window().unwrap().performance().unwrap().now()

@@ -22,6 +22,31 @@ step "install tools" scripts/install-tools.sh
 step "cargo fmt --check" cargo fmt --all --check
 # No module may import one that imports it back (the checker first checks itself).
 step "module cycles" bash -c 'python3 scripts/check-module-cycles.py --self-test && python3 scripts/check-module-cycles.py'
+
+# The release builds the end-to-end tests need, trunk's two bundles and the command line (the
+# tests check the page against its runs: built for release, those take seconds, not the minutes
+# a debug build's do), run in the background while the steps below build and test, and so does
+# `cargo doc`, given the release profile to keep it off the dev profile's build directory. Each
+# side has build directories of its own, so neither waits on the other's lock, and each fills
+# the core the other leaves idle (rustdoc, the test runs, wasm-opt's one thread).
+release_log=$(mktemp)
+release_started=$(date +%s)
+setsid bash -c 'cargo build --release --locked -p icepole-cli && trunk build --release &&
+  RUSTDOCFLAGS="-D warnings" cargo doc --release --workspace --no-deps --locked' \
+  >"$release_log" 2>&1 &
+release_pid=$!
+trap 'kill -- -"$release_pid" 2>/dev/null || kill "$release_pid" 2>/dev/null || true' EXIT
+wait_for_release_builds() {
+  printf '\n\033[1m==> from the background: the release CLI, trunk build --release, cargo doc\033[0m\n'
+  local t0 rc=0
+  t0=$(date +%s)
+  wait "$release_pid" || rc=$?
+  cat "$release_log"
+  rm -f "$release_log"
+  [ "$rc" -eq 0 ] || exit "$rc"
+  timings+=("$(printf '%5ss  %s' "$(($(date +%s) - t0))" \
+    "release builds and docs: waited for, after $(($(date +%s) - release_started)) s in the background")")
+}
 # Clippy lints the workspace's crates as they compile for the tests, natively and for wasm32.
 # `cargo clippy` is clippy-driver standing in for rustc on the workspace's crates of a check
 # build, a build of its own: it checked every dependency again, 105-133 s natively and 90-115 s
@@ -34,7 +59,6 @@ step "clippy (wasm32): the core's benches, the worker" cargo clippy -p icepole -
   --all-targets --locked --target wasm32-unknown-unknown -- -D warnings
 # wasm32v1-none has no std at all: the core building there proves no std crept in.
 step "core builds without std" cargo build -p icepole --locked --no-default-features --target wasm32v1-none
-step "cargo doc" env RUSTDOCFLAGS="-D warnings" cargo doc --workspace --no-deps --locked
 # `--benches`: the one kind of target `cargo clippy --all-targets` checks and `cargo test` does
 # not build.
 native_clippy_and_tests() {
@@ -52,27 +76,7 @@ step "clippy (wasm32) and wasm-pack test: core" linted wasm-pack test --headless
   crates/icepole --config 'profile.dev.package.icepole.opt-level=0'
 step "clippy (wasm32) and wasm-pack test: web" linted wasm-pack test --headless --chrome web \
   --config 'profile.dev.package.icepole.opt-level=0'
-# The end-to-end tests check the page against the command line's runs: built for release, those
-# take seconds, not the minutes a debug build's do. It builds beside trunk, whose last minute and
-# a half is wasm-opt on one core (the second bundle), leaving the other one idle.
-trunk_and_release_cli() {
-  local log pid
-  log=$(mktemp)
-  cargo build --release --locked -p icepole-cli >"$log" 2>&1 &
-  pid=$!
-  if ! trunk build --release; then
-    kill "$pid" 2>/dev/null || true
-    return 1
-  fi
-  printf '\n\033[1m--> release CLI (built beside trunk)\033[0m\n'
-  if ! wait "$pid"; then
-    cat "$log"
-    return 1
-  fi
-  tail -n 1 "$log"
-  rm -f "$log"
-}
-step "trunk build --release, and the release CLI" trunk_and_release_cli
+wait_for_release_builds
 # The tests that time the page (tests/harness.mjs's timingTest: a `[perf]` line, or a check of
 # the gaps between frames) run first, one at a time, so that nothing else competes for the
 # machine's two cores while they measure; then the others, two files at a time, since they

@@ -26,22 +26,26 @@ step "module cycles" bash -c 'python3 scripts/check-module-cycles.py --self-test
 # The release builds the end-to-end tests need, trunk's two bundles and the command line (the
 # tests check the page against its runs: built for release, those take seconds, not the minutes
 # a debug build's do), run in the background while the steps below build and test, and so do
-# `cargo doc` and the core's clippy without std, given the release profile to keep them off the
-# dev profile's build directory. Each side has build directories of its own, so neither waits
+# `cargo doc` and two clippy checks, given the release profile to keep them off the dev
+# profile's build directory. Each side has build directories of its own, so neither waits
 # on the other's lock, and each fills the core the other leaves idle (rustdoc, the test runs,
 # wasm-opt's one thread). wasm32v1-none has no std at all: the core checking there proves no
 # std crept in (a planted `std::env` fails it), and lints the code paths without the `std`
-# feature, which no other step compiles.
+# feature, which no other step compiles. The clippy for wasm32 covers what the browser tests'
+# builds, linted as they compile (below), leave out: the core's benches and the worker crate
+# (the web crate's build compiles it as a dependency, which clippy-driver does not lint).
 release_log=$(mktemp)
 release_started=$(date +%s)
 setsid bash -c 'cargo build --release --locked -p icepole-cli && trunk build --release &&
   RUSTDOCFLAGS="-D warnings" cargo doc --release --workspace --no-deps --locked &&
   cargo clippy --release -p icepole --no-default-features --target wasm32v1-none --locked \
-    -- -D warnings' >"$release_log" 2>&1 &
+    -- -D warnings &&
+  cargo clippy --release -p icepole -p icepole-worker --all-targets --locked \
+    --target wasm32-unknown-unknown -- -D warnings' >"$release_log" 2>&1 &
 release_pid=$!
 trap 'kill -- -"$release_pid" 2>/dev/null || kill "$release_pid" 2>/dev/null || true' EXIT
 wait_for_release_builds() {
-  printf '\n\033[1m==> from the background: the release CLI, trunk build --release, cargo doc,\n    the core without std\033[0m\n'
+  printf '\n\033[1m==> from the background: the release CLI, trunk build --release, cargo doc,\n    the core without std, clippy for wasm32 (the core benches, the worker)\033[0m\n'
   local t0 rc=0
   t0=$(date +%s)
   wait "$release_pid" || rc=$?
@@ -49,18 +53,15 @@ wait_for_release_builds() {
   rm -f "$release_log"
   [ "$rc" -eq 0 ] || exit "$rc"
   timings+=("$(printf '%5ss  %s' "$(($(date +%s) - t0))" \
-    "release builds, docs, no-std core: waited for, after $(($(date +%s) - release_started)) s in the background")")
+    "release builds, docs, no-std core, wasm32 clippy: waited for, after $(($(date +%s) - release_started)) s in the background")")
 }
 # Clippy lints the workspace's crates as they compile for the tests, natively and for wasm32.
 # `cargo clippy` is clippy-driver standing in for rustc on the workspace's crates of a check
 # build, a build of its own: it checked every dependency again, 105-133 s natively and 90-115 s
 # for wasm32 here. The same driver on the test builds lints the crates each build selects, code
-# that fails a lint does not compile, and the checks below cover the targets they leave out.
+# that fails a lint does not compile, and the background's wasm32 clippy covers the targets they
+# leave out.
 linted() { RUSTC_WORKSPACE_WRAPPER="$(rustup which clippy-driver)" CLIPPY_ARGS=-Dwarnings "$@"; }
-# For wasm32, what the browser tests' builds leave out: the core's benches and the worker crate
-# (the web crate's build compiles it as a dependency, which clippy-driver does not lint).
-step "clippy (wasm32): the core's benches, the worker" cargo clippy -p icepole -p icepole-worker \
-  --all-targets --locked --target wasm32-unknown-unknown -- -D warnings
 # `--benches`: the one kind of target `cargo clippy --all-targets` checks and `cargo test` does
 # not build.
 native_clippy_and_tests() {

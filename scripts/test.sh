@@ -31,9 +31,7 @@ step "module cycles" bash -c 'python3 scripts/check-module-cycles.py --self-test
 # on the other's lock, and each fills the core the other leaves idle (rustdoc, the test runs,
 # wasm-opt's one thread). wasm32v1-none has no std at all: the core checking there proves no
 # std crept in (a planted `std::env` fails it), and lints the code paths without the `std`
-# feature, which no other step compiles. The clippy for wasm32 covers what the browser tests'
-# builds, linted as they compile (below), leave out: the core's benches and the worker crate
-# (the web crate's build compiles it as a dependency, which clippy-driver does not lint).
+# feature, which no other step compiles.
 release_log=$(mktemp)
 release_started=$(date +%s)
 setsid bash -c 'cargo build --release --locked -p icepole-cli && trunk build --release &&
@@ -44,23 +42,22 @@ setsid bash -c 'cargo build --release --locked -p icepole-cli && trunk build --r
     --target wasm32-unknown-unknown -- -D warnings' >"$release_log" 2>&1 &
 release_pid=$!
 trap 'kill -- -"$release_pid" 2>/dev/null || kill "$release_pid" 2>/dev/null || true' EXIT
+# Waits for the background job, prints its log, and fails as it did.
 wait_for_release_builds() {
-  printf '\n\033[1m==> from the background: the release CLI, trunk build --release, cargo doc,\n    the core without std, clippy for wasm32 (the core benches, the worker)\033[0m\n'
-  local t0 rc=0
-  t0=$(date +%s)
+  local rc=0
   wait "$release_pid" || rc=$?
   cat "$release_log"
   rm -f "$release_log"
-  [ "$rc" -eq 0 ] || exit "$rc"
-  timings+=("$(printf '%5ss  %s' "$(($(date +%s) - t0))" \
-    "release builds, docs, no-std core, wasm32 clippy: waited for, after $(($(date +%s) - release_started)) s in the background")")
+  echo "(the background job ran for $(($(date +%s) - release_started)) s)"
+  return "$rc"
 }
 # Clippy lints the workspace's crates as they compile for the tests, natively and for wasm32.
 # `cargo clippy` is clippy-driver standing in for rustc on the workspace's crates of a check
 # build, a build of its own: it checked every dependency again, 105-133 s natively and 90-115 s
 # for wasm32 here. The same driver on the test builds lints the crates each build selects, code
-# that fails a lint does not compile, and the background's wasm32 clippy covers the targets they
-# leave out.
+# that fails a lint does not compile. The background's wasm32 clippy covers what they leave out:
+# the core's benches and the worker crate (the web crate's build compiles the worker as a
+# dependency, which clippy-driver does not lint).
 linted() { RUSTC_WORKSPACE_WRAPPER="$(rustup which clippy-driver)" CLIPPY_ARGS=-Dwarnings "$@"; }
 # `--benches`: the one kind of target `cargo clippy --all-targets` checks and `cargo test` does
 # not build.
@@ -75,11 +72,13 @@ step "python exports on gymnasium" linted scripts/check-python-exports.sh
 # unoptimised; the dev profile's opt-level 3 for the core is for the native training tests.
 # Compiling the core's wasm32 test targets with it took 88 s here against 11 s, and the web
 # crate's step then compiled the core a second time, 20 s more.
+core_unoptimised=(--config 'profile.dev.package.icepole.opt-level=0')
 step "clippy (wasm32) and wasm-pack test: core" linted wasm-pack test --headless --chrome \
-  crates/icepole --config 'profile.dev.package.icepole.opt-level=0'
+  crates/icepole "${core_unoptimised[@]}"
 step "clippy (wasm32) and wasm-pack test: web" linted wasm-pack test --headless --chrome web \
-  --config 'profile.dev.package.icepole.opt-level=0'
-wait_for_release_builds
+  "${core_unoptimised[@]}"
+step "from the background: the release CLI, trunk build --release, cargo doc, no-std core, \
+wasm32 clippy" wait_for_release_builds
 # The tests that time the page (tests/harness.mjs's timingTest: a `[perf]` line, or a check of
 # the gaps between frames) run first, one at a time, so that nothing else competes for the
 # machine's two cores while they measure; then the others, two files at a time, since they

@@ -24,6 +24,11 @@ impl Pacer {
         }
     }
 
+    /// The steps per second it hands out.
+    pub fn per_second(&self) -> f64 {
+        self.per_second
+    }
+
     /// The whole steps due at `timestamp` (ms), at most `cap`.
     pub fn due(&mut self, timestamp: f64, cap: usize) -> usize {
         let elapsed = self

@@ -23,13 +23,20 @@ pub const CATCH_UP_BUDGET_MS: f64 = 9.0;
 const CATCH_UP_CHUNK: usize = 256;
 /// The charts are redrawn about this many times per run, and at its end.
 const REDRAWS_PER_RUN: usize = 100;
+/// Steps per second above which a frame at 60 Hz shows several steps anyway, and the lesson
+/// is drawn at most every [`MANY_STEPS_REDRAW_MS`].
+const DRAW_EACH_STEP_UP_TO: f64 = 60.0;
+/// The least time between two drawings above [`DRAW_EACH_STEP_UP_TO`] (ms): every other frame
+/// at 60 Hz.
+const MANY_STEPS_REDRAW_MS: f64 = 30.0;
 
 /// What the training loop is doing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
     /// Waiting for Train.
     Idle,
-    /// Stepping at the chosen speed, drawing every step.
+    /// Stepping at the chosen speed, drawing every step up to [`DRAW_EACH_STEP_UP_TO`] steps
+    /// a second, and at most every [`MANY_STEPS_REDRAW_MS`] above.
     Animating,
     /// A worker runs the rest as fast as it can; the page draws its reports.
     Fast,
@@ -63,6 +70,8 @@ pub struct Lab {
     remote: Option<RemoteRun>,
     /// Value iteration's optimum for the lake and discount, found once, in slices.
     optimum: OptimumSearch,
+    /// The frame time and the step count of the last drawing an animated frame asked for.
+    drawn: Option<(f64, u64)>,
 }
 
 /// What the lesson shows of the run: the page's own, or the fast mode's while it is ahead.
@@ -85,6 +94,11 @@ pub struct Shown<'a> {
 pub struct FrameOutcome {
     /// Every episode has run (the loop should stop and the run be saved).
     pub finished: bool,
+    /// The lesson should be drawn again: the run moved on (at any speed up to
+    /// [`DRAW_EACH_STEP_UP_TO`] steps a second; above it, once [`MANY_STEPS_REDRAW_MS`] have
+    /// passed since the last drawing), the charts are due, or it finished. A frame that took
+    /// no step draws nothing.
+    pub redraw: bool,
 }
 
 impl Lab {
@@ -100,6 +114,7 @@ impl Lab {
             charted_at: 0,
             remote: None,
             optimum: OptimumSearch::new(&lake, settings.gamma),
+            drawn: None,
         }
     }
 
@@ -215,7 +230,10 @@ impl Lab {
     ) -> FrameOutcome {
         if mode == Mode::Fast {
             let finished = self.ahead().is_some_and(|r| r.finished);
-            return FrameOutcome { finished };
+            return FrameOutcome {
+                finished,
+                redraw: finished,
+            };
         }
         if mode == Mode::Animating {
             let due = pacer.due(timestamp, MAX_STEPS_PER_FRAME);
@@ -227,16 +245,32 @@ impl Lab {
             }
         }
         let Ok(training) = &self.training else {
-            return FrameOutcome { finished: true };
+            return FrameOutcome {
+                finished: true,
+                redraw: true,
+            };
         };
         let finished = training.is_finished();
         let every = (training.run.config().episodes / REDRAWS_PER_RUN).max(1);
-        let episodes = training.run.episode();
-        if finished || episodes >= self.charted_at + every {
+        let (episodes, steps) = (training.run.episode(), training.run.env_steps());
+        let charts_due = finished || episodes >= self.charted_at + every;
+        if charts_due {
             self.charted_at = episodes;
             self.chart_version += 1;
         }
-        FrameOutcome { finished }
+        // At a thousand steps a second a frame shows some seventeen steps, too many to follow
+        // one by one; drawing them every other frame instead halves what the page and the
+        // compositor do (without a GPU, each drawing costs the compositor a redraw of the
+        // whole window).
+        let each_step = pacer.per_second() <= DRAW_EACH_STEP_UP_TO;
+        let moved_on = self.drawn.is_none_or(|(at, drawn)| {
+            steps != drawn && (each_step || timestamp - at >= MANY_STEPS_REDRAW_MS)
+        });
+        let redraw = moved_on || charts_due;
+        if redraw {
+            self.drawn = Some((timestamp, steps));
+        }
+        FrameOutcome { finished, redraw }
     }
 
     /// The run as it would be stored under `key` (none when the settings were rejected).
@@ -386,6 +420,52 @@ mod tests {
         }
         let bumps = l.chart_version - start;
         assert!((95..=101).contains(&bumps), "{bumps} redraws");
+    }
+
+    /// Of one second's frames at 60 Hz at `speed` steps a second: how many ask for a drawing,
+    /// and how many take a step.
+    fn drawings_in_a_second(speed: f64) -> (usize, usize) {
+        let mut l = lab(10_000);
+        let mut pacer = Pacer::new(speed);
+        let (mut drawings, mut stepping) = (0, 0);
+        for f in 0..60 {
+            let before = l.training.as_ref().unwrap().run.env_steps();
+            let t = f64::from(f) * 1000.0 / 60.0;
+            drawings += usize::from(l.frame(Mode::Animating, t, &mut pacer, || 0.0).redraw);
+            stepping += usize::from(l.training.as_ref().unwrap().run.env_steps() > before);
+        }
+        (drawings, stepping)
+    }
+
+    #[test]
+    fn each_step_is_drawn_until_a_drawing_would_show_several_then_every_other_frame() {
+        // Up to a step a frame, every frame that takes a step is drawn, and no other.
+        for speed in [1.0, 10.0, 60.0] {
+            let (drawings, stepping) = drawings_in_a_second(speed);
+            assert_eq!(drawings, stepping, "at {speed} steps a second");
+            assert!(
+                stepping >= speed as usize * 7 / 10,
+                "at {speed}: {stepping}"
+            );
+        }
+        // Some seventeen steps a frame: every other frame (a chart's redraw may add one).
+        let (fast, stepping) = drawings_in_a_second(1000.0);
+        assert!(
+            (30..=32).contains(&fast) && stepping == 60,
+            "{fast} drawings"
+        );
+        // The frame that finishes the run draws it, however soon after the last drawing.
+        let mut l = lab(3);
+        let mut pacer = Pacer::new(1000.0);
+        let mut t = 0.0;
+        let last = loop {
+            let outcome = l.frame(Mode::Animating, t, &mut pacer, || 0.0);
+            if outcome.finished {
+                break outcome;
+            }
+            t += 1.0;
+        };
+        assert!(last.redraw && t > 0.0);
     }
 
     #[test]

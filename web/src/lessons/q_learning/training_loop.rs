@@ -82,16 +82,17 @@ pub fn use_training_loop(
             Mode::Animating => {
                 let mut pacer = Pacer::new(f64::from(*speed));
                 let frames = FrameLoop::start(move |t| {
-                    let finished = lab
+                    let outcome = lab
                         .borrow_mut()
-                        .frame(Mode::Animating, t, &mut pacer, now_ms)
-                        .finished;
-                    if finished {
+                        .frame(Mode::Animating, t, &mut pacer, now_ms);
+                    if outcome.finished {
                         save(&lab.borrow(), &key);
                         mode_handle.set(Mode::Idle);
                     }
-                    refresh.force_update();
-                    !finished
+                    if outcome.redraw {
+                        refresh.force_update();
+                    }
+                    !outcome.finished
                 });
                 Some(Driver::Frames { _frames: frames })
             }

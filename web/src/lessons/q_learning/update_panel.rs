@@ -9,8 +9,8 @@ use crate::platform::clock::now_ms;
 
 /// The least time between two updates the panel shows while training plays fast (ms): at a
 /// thousand steps a second, numbers that change every frame cannot be read, and writing them
-/// out sixty times a second took a quarter of the page's time per frame. The grid still draws
-/// every step.
+/// out sixty times a second took a quarter of the page's time per frame. The grid draws every
+/// step, or every other frame when a frame takes several (`Lab::frame`).
 const READABLE_MS: f64 = 100.0;
 
 /// Steps per second above which the panel shows an update at most every [`READABLE_MS`].

@@ -12,7 +12,8 @@ bundle=icepole-more.js
 stamp_line='export const ICEPOLE_BUILD'
 # Unstamped first, so that the version depends on the build's contents alone.
 sed -i "/^$stamp_line = /d" "$bundle"
-sed -i 's/<meta name="icepole-build" content="[^"]*"/<meta name="icepole-build" content=""/' index.html
+# (Minified, the tag may have lost its quotes and its empty content attribute.)
+sed -E -i 's/<meta name="?icepole-build"?( content=("[^"]*"|[^ >]*))?/<meta name="icepole-build" content=""/' index.html
 files=$(find . -type f ! -name precache.json ! -name sw.js | sed 's|^\./||' | LC_ALL=C sort)
 version=$(for f in $files; do sha256sum "$f"; done | sha256sum | cut -c1-16)
 {

@@ -32,8 +32,12 @@ use crate::widgets::play_controls::PlayControls;
 use crate::widgets::prediction::prediction_view;
 use crate::widgets::speed_field::SpeedField;
 
-/// Milliseconds of sweeping per frame when running to the end.
-const RUN_BUDGET_MS: f64 = 10.0;
+/// Milliseconds of sweeping per frame when running to the end: (a frame that draws, one that
+/// does not). Drawing the values, the grid and a chart of thousands of sweeps takes some 9 ms.
+const RUN_BUDGET_MS: (f64, f64) = (5.0, 12.0);
+/// The least time between two drawings when running to the end (ms). Drawn every frame, with
+/// 10 ms of sweeping, the frames came at 35 a second and the run took twice as long.
+const RUN_REDRAW_MS: f64 = 100.0;
 /// Most sweeps one frame plays at the chosen speed.
 const MAX_SWEEPS_PER_FRAME: usize = 1000;
 
@@ -108,13 +112,17 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
             if *d != Drive::Still {
                 let d = *d;
                 let mut pacer = Pacer::new(f64::from(*speed));
+                let mut drawn_at = None::<f64>;
                 *frames.borrow_mut() = Some(FrameLoop::start(move |t| {
+                    let drawing =
+                        d != Drive::ToTheEnd || drawn_at.is_none_or(|at| t - at >= RUN_REDRAW_MS);
                     let mut guard = session.borrow_mut();
                     let planner = &mut guard.1;
                     match d {
                         Drive::ToTheEnd => {
-                            let start = now_ms();
-                            planner.run(|| now_ms() - start < RUN_BUDGET_MS);
+                            let (start, budget) = (now_ms(), RUN_BUDGET_MS);
+                            let budget = if drawing { budget.0 } else { budget.1 };
+                            planner.run(|| now_ms() - start < budget);
                         }
                         _ => {
                             for _ in 0..pacer.due(t, MAX_SWEEPS_PER_FRAME) {
@@ -125,12 +133,15 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
                     let ended =
                         *planner.outcome() != icepole_lessons::planning::session::Outcome::Running;
                     drop(guard);
-                    *picked.borrow_mut() = false;
-                    *version.borrow_mut() += 1;
                     if ended {
                         drive_handle.set(Drive::Still);
                     }
-                    refresh.force_update();
+                    if drawing || ended {
+                        drawn_at = Some(t);
+                        *picked.borrow_mut() = false;
+                        *version.borrow_mut() += 1;
+                        refresh.force_update();
+                    }
                     !ended
                 }));
             }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The browser benchmarks (tests/bench/): the app's figures that take minutes to measure, each
-# printed as a `[perf]` line beside the command line's time for the same runs. Not part of the
+# printed as a `[perf]` line beside the command line's time for the same runs, and what a frame
+# of a lesson's animation costs the browser's threads (frame-cost.bench.mjs). Not part of the
 # test command, which checks the same behaviour on fewer seeds. Builds the release app and CLI
 # first, unless ICEPOLE_DIST names an app already built. Arguments go to `node --test`, for
 # example `--test-name-pattern=500`; ICEPOLE_DQN_SEEDS and ICEPOLE_BENCH_SEED pick the seeds

@@ -25,10 +25,10 @@ const CATCH_UP_CHUNK: usize = 256;
 const REDRAWS_PER_RUN: usize = 100;
 /// Steps per second above which a frame at 60 Hz shows several steps anyway, and the lesson
 /// is drawn at most every [`MANY_STEPS_REDRAW_MS`].
-const DRAW_EACH_STEP_UP_TO: f64 = 60.0;
+pub const DRAW_EACH_STEP_UP_TO: f64 = 60.0;
 /// The least time between two drawings above [`DRAW_EACH_STEP_UP_TO`] (ms): every other frame
 /// at 60 Hz.
-const MANY_STEPS_REDRAW_MS: f64 = 30.0;
+pub const MANY_STEPS_REDRAW_MS: f64 = 30.0;
 
 /// What the training loop is doing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -6,11 +6,14 @@
 //! - [`StepClock`]: CartPole's fixed 50 Hz clock, with the fraction of the next step for
 //!   drawing between two states.
 //! - [`FrameBudget`] and [`run_for`]: how much of a frame training may take.
+//! - [`DrawPace`]: when a fast animation draws (every step, or every other frame).
 
 mod budget;
+mod draw_pace;
 mod pacer;
 mod step_clock;
 
 pub use budget::{FrameBudget, run_for};
+pub use draw_pace::{DRAW_EACH_STEP_UP_TO, DrawPace, MANY_STEPS_REDRAW_MS};
 pub use pacer::Pacer;
 pub use step_clock::StepClock;

@@ -9,7 +9,7 @@ use super::optimum::{Optimum, OptimumSearch};
 use super::remote::{QRunReport, QRunSpec};
 use super::remote_run::RemoteRun;
 use super::training::Training;
-use crate::animation::Pacer;
+use crate::animation::{DrawPace, Pacer};
 use crate::files::saved_run::SavedRun;
 use crate::jobs::request::JobRequest;
 use crate::settings::Settings;
@@ -23,20 +23,14 @@ pub const CATCH_UP_BUDGET_MS: f64 = 9.0;
 const CATCH_UP_CHUNK: usize = 256;
 /// The charts are redrawn about this many times per run, and at its end.
 const REDRAWS_PER_RUN: usize = 100;
-/// Steps per second above which a frame at 60 Hz shows several steps anyway, and the lesson
-/// is drawn at most every [`MANY_STEPS_REDRAW_MS`].
-pub const DRAW_EACH_STEP_UP_TO: f64 = 60.0;
-/// The least time between two drawings above [`DRAW_EACH_STEP_UP_TO`] (ms): every other frame
-/// at 60 Hz.
-pub const MANY_STEPS_REDRAW_MS: f64 = 30.0;
 
 /// What the training loop is doing.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
     /// Waiting for Train.
     Idle,
-    /// Stepping at the chosen speed, drawing every step up to [`DRAW_EACH_STEP_UP_TO`] steps
-    /// a second, and at most every [`MANY_STEPS_REDRAW_MS`] above.
+    /// Stepping at the chosen speed, drawing as [`DrawPace`] says: every step, or every other
+    /// frame when a frame takes several.
     Animating,
     /// A worker runs the rest as fast as it can; the page draws its reports.
     Fast,
@@ -70,8 +64,9 @@ pub struct Lab {
     remote: Option<RemoteRun>,
     /// Value iteration's optimum for the lake and discount, found once, in slices.
     optimum: OptimumSearch,
-    /// The frame time and the step count of the last drawing an animated frame asked for.
-    drawn: Option<(f64, u64)>,
+    /// When the last drawing an animated frame asked for was, and the step count it showed.
+    pace: DrawPace,
+    drawn_steps: Option<u64>,
 }
 
 /// What the lesson shows of the run: the page's own, or the fast mode's while it is ahead.
@@ -94,10 +89,8 @@ pub struct Shown<'a> {
 pub struct FrameOutcome {
     /// Every episode has run (the loop should stop and the run be saved).
     pub finished: bool,
-    /// The lesson should be drawn again: the run moved on (at any speed up to
-    /// [`DRAW_EACH_STEP_UP_TO`] steps a second; above it, once [`MANY_STEPS_REDRAW_MS`] have
-    /// passed since the last drawing), the charts are due, or it finished. A frame that took
-    /// no step draws nothing.
+    /// The lesson should be drawn again: the run moved on (paced by [`DrawPace`]), the charts
+    /// are due, or it finished. A frame that took no step draws nothing.
     pub redraw: bool,
 }
 
@@ -114,7 +107,8 @@ impl Lab {
             charted_at: 0,
             remote: None,
             optimum: OptimumSearch::new(&lake, settings.gamma),
-            drawn: None,
+            pace: DrawPace::default(),
+            drawn_steps: None,
         }
     }
 
@@ -258,17 +252,12 @@ impl Lab {
             self.charted_at = episodes;
             self.chart_version += 1;
         }
-        // At a thousand steps a second a frame shows some seventeen steps, too many to follow
-        // one by one; drawing them every other frame instead halves what the page and the
-        // compositor do (without a GPU, each drawing costs the compositor a redraw of the
-        // whole window).
-        let each_step = pacer.per_second() <= DRAW_EACH_STEP_UP_TO;
-        let moved_on = self.drawn.is_none_or(|(at, drawn)| {
-            steps != drawn && (each_step || timestamp - at >= MANY_STEPS_REDRAW_MS)
-        });
-        let redraw = moved_on || charts_due;
+        let moved_on = self.drawn_steps != Some(steps);
+        let redraw = self
+            .pace
+            .due(timestamp, pacer.per_second(), moved_on, charts_due);
         if redraw {
-            self.drawn = Some((timestamp, steps));
+            self.drawn_steps = Some(steps);
         }
         FrameOutcome { finished, redraw }
     }

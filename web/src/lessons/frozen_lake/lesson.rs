@@ -6,7 +6,7 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use icepole::env::frozen_lake::Direction;
-use icepole_lessons::animation::Pacer;
+use icepole_lessons::animation::{DrawPace, Pacer};
 use icepole_lessons::frozen_lake::LakePlay;
 use icepole_lessons::frozen_lake::agent_view::{ShuffledActions, agent_readout};
 use icepole_lessons::frozen_lake::play::key_direction;
@@ -55,20 +55,26 @@ pub fn frozen_lake_lesson(props: &LessonProps) -> Html {
     };
     let frames = use_mut_ref(|| None::<FrameLoop>);
 
-    // The random agent: as many steps per frame as the speed asks for.
+    // The random agent: as many steps per frame as the speed asks for, drawn as `DrawPace` says.
     {
         let (play, refresh, frames) = (play.clone(), refresh.clone(), frames.clone());
         use_effect_with((*playing, s.speed, key), move |(on, speed, _)| {
             *frames.borrow_mut() = None;
             if *on {
-                let mut pacer = Pacer::new(f64::from(*speed));
+                let (mut pacer, mut pace) = (Pacer::new(f64::from(*speed)), DrawPace::default());
+                let mut undrawn = 0;
                 *frames.borrow_mut() = Some(FrameLoop::start(move |t| {
                     let mut p = play.borrow_mut();
-                    for _ in 0..pacer.due(t, MAX_STEPS_PER_FRAME) {
+                    let steps = pacer.due(t, MAX_STEPS_PER_FRAME);
+                    for _ in 0..steps {
                         p.step_random();
                     }
                     drop(p);
-                    refresh.force_update();
+                    undrawn += steps;
+                    if pace.due(t, pacer.per_second(), undrawn > 0, false) {
+                        undrawn = 0;
+                        refresh.force_update();
+                    }
                     true
                 }));
             }

@@ -5,7 +5,8 @@
 // alone hides this: on two cores a page can keep 60 fps at 28 ms of CPU per 16.7 ms frame,
 // until anything else wants a core.
 //
-// Run by scripts/bench-browser.sh (`--test-name-pattern=frame`).
+// Run by scripts/bench-browser.sh (`--test-name-pattern=frame`). The DQN lesson's figure includes
+// the training worker's thread (DedicatedWorker).
 import { readdirSync, readFileSync } from 'node:fs';
 import { withApp, waitForApp, timingTest } from '../harness.mjs';
 
@@ -89,5 +90,24 @@ timingTest('frame cost: the CartPole random agent playing', async (t) => {
     await page.waitForTimeout(500);
     await frameCost(t, 'CartPole random agent playing', page);
     await page.getByRole('button', { name: 'Pause' }).click();
+  });
+});
+
+timingTest('frame cost: the FrozenLake random agent at 1000 steps a second', async (t) => {
+  await withApp(t, '?lesson=frozenlake&seed=9&speed=1000', async ({ page }) => {
+    await waitForApp(page);
+    await page.getByRole('button', { name: 'Play' }).click();
+    await page.waitForTimeout(500);
+    await frameCost(t, 'FrozenLake random agent at 1000 steps a second', page);
+    await page.getByRole('button', { name: 'Pause' }).click();
+  });
+});
+
+timingTest('frame cost: the DQN lesson training in a worker, drawing every 10th episode', async (t) => {
+  await withApp(t, '?lesson=dqn&seed=5&recipe=improved&draw_every=10', async ({ page }) => {
+    await waitForApp(page);
+    await page.locator('.dqn-lesson .controls button').first().click();
+    await page.waitForTimeout(500);
+    await frameCost(t, 'DQN lesson training in a worker', page);
   });
 });

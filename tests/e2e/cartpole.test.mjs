@@ -49,6 +49,8 @@ export function measureFps(page, ms) {
 test('arrow keys push the cart and the read-out follows with units', async (t) => {
   await withApp(t, '?lesson=cartpole&seed=5', async ({ page }) => {
     await openCartPole(page);
+    // The lesson's text is fetched after the lesson mounts.
+    await page.waitForSelector('#lesson .lesson-text p', { timeout: 10_000 });
     assert.match(await page.locator('#lesson .lesson-text').innerText(), /15°[\s\S]*12°/);
     // Drawn nearly upright near x = 0: the pole's colour on the row 62 px above the axle.
     const row = [];

@@ -71,43 +71,32 @@ async function frameCost(t, label, page, ms = 3000) {
   console.log(line);
 }
 
-for (const speed of [60, 1000]) {
-  timingTest(`frame cost: Q-learning training with drawing at ${speed} steps a second`, async (t) => {
-    await withApp(t, `?lesson=qlearning&seed=3&slippery=1&speed=${speed}&episodes=20000`, async ({ page }) => {
+/**
+ * A benchmark of `label`: opens the app at `query`, presses `start` (a locator of the page),
+ * lets half a second of frames pass, measures, then presses `stop` if there is one.
+ */
+function frameCostTest(name, label, query, start, stop) {
+  timingTest(`frame cost: ${name}`, async (t) => {
+    await withApp(t, query, async ({ page }) => {
       await waitForApp(page);
-      await page.getByRole('button', { name: 'Train' }).click();
+      await start(page).click();
       await page.waitForTimeout(500);
-      await frameCost(t, `Q-learning training at ${speed} steps a second`, page);
-      await page.getByRole('button', { name: 'Pause' }).click();
+      await frameCost(t, label, page);
+      if (stop) await stop(page).click();
     });
   });
 }
 
-timingTest('frame cost: the CartPole random agent playing', async (t) => {
-  await withApp(t, '?lesson=cartpole&seed=3', async ({ page }) => {
-    await waitForApp(page);
-    await page.getByRole('button', { name: 'Play random agent' }).click();
-    await page.waitForTimeout(500);
-    await frameCost(t, 'CartPole random agent playing', page);
-    await page.getByRole('button', { name: 'Pause' }).click();
-  });
-});
+const button = (name) => (page) => page.getByRole('button', { name });
 
-timingTest('frame cost: the FrozenLake random agent at 1000 steps a second', async (t) => {
-  await withApp(t, '?lesson=frozenlake&seed=9&speed=1000', async ({ page }) => {
-    await waitForApp(page);
-    await page.getByRole('button', { name: 'Play' }).click();
-    await page.waitForTimeout(500);
-    await frameCost(t, 'FrozenLake random agent at 1000 steps a second', page);
-    await page.getByRole('button', { name: 'Pause' }).click();
-  });
-});
-
-timingTest('frame cost: the DQN lesson training in a worker, drawing every 10th episode', async (t) => {
-  await withApp(t, '?lesson=dqn&seed=5&recipe=improved&draw_every=10', async ({ page }) => {
-    await waitForApp(page);
-    await page.locator('.dqn-lesson .controls button').first().click();
-    await page.waitForTimeout(500);
-    await frameCost(t, 'DQN lesson training in a worker', page);
-  });
-});
+for (const speed of [60, 1000]) {
+  frameCostTest(`Q-learning training with drawing at ${speed} steps a second`,
+    `Q-learning training at ${speed} steps a second`,
+    `?lesson=qlearning&seed=3&slippery=1&speed=${speed}&episodes=20000`, button('Train'), button('Pause'));
+}
+frameCostTest('the CartPole random agent playing', 'CartPole random agent playing',
+  '?lesson=cartpole&seed=3', button('Play random agent'), button('Pause'));
+frameCostTest('the FrozenLake random agent at 1000 steps a second', 'FrozenLake random agent at 1000 steps a second',
+  '?lesson=frozenlake&seed=9&speed=1000', button('Play'), button('Pause'));
+frameCostTest('the DQN lesson training in a worker, drawing every 10th episode', 'DQN lesson training in a worker',
+  '?lesson=dqn&seed=5&recipe=improved&draw_every=10', (page) => page.locator('.dqn-lesson .controls button').first());

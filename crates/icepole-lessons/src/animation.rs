@@ -7,13 +7,17 @@
 //!   drawing between two states.
 //! - [`FrameBudget`] and [`run_for`]: how much of a frame training may take.
 //! - [`DrawPace`]: when a fast animation draws (every step, or every other frame).
+//! - [`Throttle`]: at most one drawing per interval, for runs that move on faster than a
+//!   learner can follow.
 
 mod budget;
 mod draw_pace;
 mod pacer;
 mod step_clock;
+mod throttle;
 
 pub use budget::{FrameBudget, run_for};
 pub use draw_pace::{DRAW_EACH_STEP_UP_TO, DrawPace, MANY_STEPS_REDRAW_MS};
 pub use pacer::Pacer;
 pub use step_clock::StepClock;
+pub use throttle::Throttle;

@@ -5,7 +5,7 @@
 use icepole::env::cart_pole::Push;
 
 use super::sim::{CartPoleSim, Ending, MAX_STEPS};
-use crate::animation::StepClock;
+use crate::animation::{StepClock, Throttle};
 
 /// The read-out is refreshed at most this often while the agent plays (ms).
 const READOUT_INTERVAL_MS: f64 = 100.0;
@@ -20,7 +20,7 @@ pub struct CartPoleStage {
     seed: u64,
     clock: StepClock,
     charted: Option<usize>,
-    readout_at: f64,
+    readouts: Throttle,
 }
 
 /// What a frame should draw.
@@ -43,7 +43,7 @@ impl CartPoleStage {
             seed,
             clock: StepClock::default(),
             charted: None,
-            readout_at: f64::NEG_INFINITY,
+            readouts: Throttle::new(READOUT_INTERVAL_MS),
         }
     }
 
@@ -95,10 +95,7 @@ impl CartPoleStage {
         let finished = self.sim.lengths().len();
         let chart = self.charted != Some(finished);
         self.charted = Some(finished);
-        let refresh = moved && timestamp - self.readout_at > READOUT_INTERVAL_MS;
-        if refresh {
-            self.readout_at = timestamp;
-        }
+        let refresh = moved && self.readouts.take(timestamp, false);
         FramePlan {
             scene,
             chart,

@@ -7,7 +7,7 @@
 use super::params::{Overrides, Recipe};
 use super::report::{DqnReport, DrawnEpisode, NetworkWeights};
 use super::session::DqnSession;
-use crate::animation::run_for;
+use crate::animation::{Throttle, run_for};
 
 /// Environment steps per call; the clock is read between calls.
 const STEPS_PER_CALL: u32 = 4;
@@ -19,7 +19,7 @@ pub struct DqnLessonJob {
     session: DqnSession,
     episodes_sent: usize,
     drawn_sent: Option<usize>,
-    weights_sent_at: f64,
+    weights: Throttle,
 }
 
 impl DqnLessonJob {
@@ -35,7 +35,7 @@ impl DqnLessonJob {
             session: DqnSession::new(recipe, overrides, seed, draw_every)?,
             episodes_sent: 0,
             drawn_sent: None,
-            weights_sent_at: f64::NEG_INFINITY,
+            weights: Throttle::new(WEIGHTS_EVERY_MS),
         })
     }
 
@@ -68,8 +68,7 @@ impl DqnLessonJob {
                 episode,
                 states: states.to_vec(),
             });
-        let weights_due =
-            with_weights || s.finished() || now_ms - self.weights_sent_at >= WEIGHTS_EVERY_MS;
+        let weights_due = self.weights.take(now_ms, with_weights || s.finished());
         let report = DqnReport {
             first_episode: from,
             lengths: s.lengths()[from..].to_vec(),
@@ -88,9 +87,6 @@ impl DqnLessonJob {
         self.episodes_sent = s.episodes_done();
         if let Some(d) = &report.drawn {
             self.drawn_sent = Some(d.episode);
-        }
-        if weights_due {
-            self.weights_sent_at = now_ms;
         }
         report
     }

@@ -4,7 +4,7 @@
 //! frame pays for all of them. Training runs elsewhere (a worker) and arrives as reports
 //! ([`DqnStage::apply`]), so a frame never waits on it.
 
-use crate::animation::StepClock;
+use crate::animation::{StepClock, Throttle};
 use crate::cart_pole::sim::{CartPoleSim, Ending};
 
 use super::mirror::DqnMirror;
@@ -84,9 +84,10 @@ pub struct DqnStage {
     /// policy waits for it, so it acts with the network training stopped at.
     awaiting_network: bool,
     clock: StepClock,
+    /// The episode count the charts last showed, and the pace of their redraws.
     charted: Option<usize>,
-    charted_at: f64,
-    greedy_readout_at: f64,
+    charts: Throttle,
+    greedy_readouts: Throttle,
     /// Panels still to redraw, one per frame while training.
     pending: Vec<Panel>,
 }
@@ -101,8 +102,8 @@ impl DqnStage {
             awaiting_network: false,
             clock: StepClock::default(),
             charted: None,
-            charted_at: f64::NEG_INFINITY,
-            greedy_readout_at: f64::NEG_INFINITY,
+            charts: Throttle::new(CHART_INTERVAL_MS),
+            greedy_readouts: Throttle::new(GREEDY_READOUT_MS),
             pending: Vec::new(),
         }
     }
@@ -236,18 +237,14 @@ impl DqnStage {
         let mut refresh = false;
         if matches!(self.show, Show::Greedy(_))
             && steps > 0
-            && timestamp - self.greedy_readout_at > GREEDY_READOUT_MS
+            && self.greedy_readouts.take(timestamp, false)
         {
-            self.greedy_readout_at = timestamp;
             refresh = true;
         }
         let episodes = self.run.episodes_done();
-        let due = self.charted != Some(episodes)
-            && (timestamp - self.charted_at >= CHART_INTERVAL_MS || !self.training);
-        if due {
+        if self.charted != Some(episodes) && self.charts.take(timestamp, !self.training) {
             self.pending = Panel::ALL.to_vec();
             self.charted = Some(episodes);
-            self.charted_at = timestamp;
             refresh = true;
         }
         let panels = if self.pending.is_empty() {
@@ -274,7 +271,7 @@ impl DqnStage {
     /// was loaded, say).
     pub fn redraw_all(&mut self) {
         self.charted = None;
-        self.charted_at = f64::NEG_INFINITY;
+        self.charts = Throttle::new(CHART_INTERVAL_MS);
     }
 }
 

@@ -5,6 +5,7 @@
 
 use super::remote::{QRunReport, QRunSpec, QValues, UpdateData};
 use super::training::Training;
+use crate::animation::Throttle;
 
 /// Steps between two looks at the clock.
 const CHUNK: usize = 256;
@@ -15,7 +16,7 @@ pub const TABLE_EVERY_MS: f64 = 200.0;
 pub struct FastJob {
     training: Training,
     episodes_sent: usize,
-    table_sent_at: f64,
+    tables: Throttle,
 }
 
 impl FastJob {
@@ -25,7 +26,7 @@ impl FastJob {
         Ok(FastJob {
             training: spec.training()?,
             episodes_sent: 0,
-            table_sent_at: f64::NEG_INFINITY,
+            tables: Throttle::new(TABLE_EVERY_MS),
         })
     }
 
@@ -49,10 +50,7 @@ impl FastJob {
         let from = self.episodes_sent.min(returns.len());
         self.episodes_sent = returns.len();
         let finished = run.is_finished();
-        let due = with_table || finished || now_ms - self.table_sent_at >= TABLE_EVERY_MS;
-        if due {
-            self.table_sent_at = now_ms;
-        }
+        let due = self.tables.take(now_ms, with_table || finished);
         QRunReport {
             first_episode: from,
             returns: returns[from..].to_vec(),

@@ -66,7 +66,6 @@ pub struct Lab {
     optimum: OptimumSearch,
     /// When the last drawing an animated frame asked for was, and the step count it showed.
     pace: DrawPace,
-    drawn_steps: Option<u64>,
 }
 
 /// What the lesson shows of the run: the page's own, or the fast mode's while it is ahead.
@@ -108,7 +107,6 @@ impl Lab {
             remote: None,
             optimum: OptimumSearch::new(&lake, settings.gamma),
             pace: DrawPace::default(),
-            drawn_steps: None,
         }
     }
 
@@ -252,13 +250,9 @@ impl Lab {
             self.charted_at = episodes;
             self.chart_version += 1;
         }
-        let moved_on = self.drawn_steps != Some(steps);
         let redraw = self
             .pace
-            .due(timestamp, pacer.per_second(), moved_on, charts_due);
-        if redraw {
-            self.drawn_steps = Some(steps);
-        }
+            .due(timestamp, pacer.per_second(), steps, charts_due);
         FrameOutcome { finished, redraw }
     }
 

@@ -6,6 +6,7 @@
 
 use std::rc::Rc;
 
+use icepole_lessons::animation::Throttle;
 use icepole_lessons::cliff_walking::RaceConfig;
 use icepole_lessons::cliff_walking::lab::CliffLab;
 use icepole_lessons::cliff_walking::path_kind::PathKind;
@@ -49,8 +50,8 @@ pub fn cliff_walking_lesson(props: &LessonProps) -> Html {
     // Bumped on every new race, so the canvases redraw even when the numbers look alike.
     let generation = use_mut_ref(|| 0u64);
     let driver = use_mut_ref(|| None::<RaceDriver>);
-    // The canvases' version and when it was last bumped.
-    let drawn = use_mut_ref(|| (u64::MAX, 0.0f64));
+    // The canvases' version, and the pace of its bumps.
+    let drawn = use_mut_ref(|| (u64::MAX, Throttle::new(REDRAW_MS)));
     let refresh = use_force_update();
     {
         // Leaving the lesson stops the race: its frame loop, or its workers.
@@ -155,8 +156,8 @@ pub fn cliff_walking_lesson(props: &LessonProps) -> Html {
         let mut d = drawn.borrow_mut();
         // Every reported episode counts: runs land whole from workers, before the means grow.
         let key = (*generation.borrow() << 32) | known_episodes as u64;
-        if key != d.0 && (!playing || now_ms() - d.1 >= REDRAW_MS) {
-            *d = (key, now_ms());
+        if key != d.0 && d.1.take(now_ms(), !playing) {
+            d.0 = key;
         }
         d.0
     };

@@ -7,6 +7,7 @@
 use std::cell::{Cell, RefCell};
 use std::rc::Rc;
 
+use icepole_lessons::animation::Throttle;
 use icepole_lessons::cliff_walking::lab::CliffLab;
 use icepole_lessons::jobs::report::{JobReport, q_learning_message};
 use icepole_lessons::jobs::request::JobRequest;
@@ -78,7 +79,8 @@ pub fn play(
             RaceDriver::Frames { _frames: frames }
         }
         Backend::Workers { .. } => {
-            let (lab_now, slot_now, drawn_at) = (lab.clone(), slot.clone(), Cell::new(0.0));
+            let (lab_now, slot_now) = (lab.clone(), slot.clone());
+            let redraws = Cell::new(Throttle::new(REFRESH_MS));
             let on_change: Rc<dyn Fn()> = Rc::new(move || {
                 let (finished, playing) = {
                     let lab = lab_now.borrow();
@@ -87,12 +89,13 @@ pub fn play(
                 if finished {
                     // Every worker has ended its last run: let the pool go.
                     *slot_now.borrow_mut() = None;
-                } else if playing && now_ms() - drawn_at.get() < REFRESH_MS {
-                    // (A paused race's last reports always show.)
-                    return;
                 }
-                drawn_at.set(now_ms());
-                refresh();
+                // (A paused race's last reports, and its end, always show.)
+                let mut throttle = redraws.get();
+                if throttle.take(now_ms(), finished || !playing) {
+                    redraws.set(throttle);
+                    refresh();
+                }
             });
             RaceDriver::Pool(Pool::start(
                 backend,

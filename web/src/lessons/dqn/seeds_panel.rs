@@ -12,6 +12,7 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 use icepole::limits::PAGE_SEEDS;
+use icepole_lessons::animation::Throttle;
 use icepole_lessons::dqn::params::Recipe;
 use icepole_lessons::dqn::report::SeedEnd;
 use icepole_lessons::dqn::seeds::{DEFAULT_SEEDS, RunState, SeedRuns};
@@ -78,7 +79,7 @@ pub struct Seeds {
     phase: Phase,
     started_at: f64,
     took_ms: f64,
-    drawn_at: f64,
+    redraws: Throttle,
 }
 
 impl Default for Seeds {
@@ -92,7 +93,7 @@ impl Default for Seeds {
             phase: Phase::Idle,
             started_at: 0.0,
             took_ms: 0.0,
-            drawn_at: f64::NEG_INFINITY,
+            redraws: Throttle::new(REDRAW_MS),
         }
     }
 }
@@ -163,10 +164,9 @@ impl SeedsHandle {
             let now = now_ms();
             let mut w = this.seeds.borrow_mut();
             let finished = w.runs.as_ref().is_some_and(|r| r.borrow().is_finished());
-            if !finished && now - w.drawn_at < REDRAW_MS {
+            if !w.redraws.take(now, finished) {
                 return;
             }
-            w.drawn_at = now;
             if finished && w.phase != Phase::Done {
                 (w.phase, w.took_ms, w.pool) = (Phase::Done, now - w.started_at, None);
             }

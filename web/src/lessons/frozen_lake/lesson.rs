@@ -62,7 +62,7 @@ pub fn frozen_lake_lesson(props: &LessonProps) -> Html {
             *frames.borrow_mut() = None;
             if *on {
                 let (mut pacer, mut pace) = (Pacer::new(f64::from(*speed)), DrawPace::default());
-                let mut undrawn = 0;
+                let mut taken = 0_u64;
                 *frames.borrow_mut() = Some(FrameLoop::start(move |t| {
                     let mut p = play.borrow_mut();
                     let steps = pacer.due(t, MAX_STEPS_PER_FRAME);
@@ -70,9 +70,8 @@ pub fn frozen_lake_lesson(props: &LessonProps) -> Html {
                         p.step_random();
                     }
                     drop(p);
-                    undrawn += steps;
-                    if pace.due(t, pacer.per_second(), undrawn > 0, false) {
-                        undrawn = 0;
+                    taken += steps as u64;
+                    if pace.due(t, pacer.per_second(), taken, false) {
                         refresh.force_update();
                     }
                     true

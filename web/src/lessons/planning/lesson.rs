@@ -5,7 +5,7 @@
 
 use std::rc::Rc;
 
-use icepole_lessons::animation::Pacer;
+use icepole_lessons::animation::{Pacer, Throttle};
 use icepole_lessons::planning::view::PlanningView;
 use icepole_lessons::planning::{Problem, Session, prediction};
 use icepole_lessons::prediction::Outcome;
@@ -112,10 +112,9 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
             if *d != Drive::Still {
                 let d = *d;
                 let mut pacer = Pacer::new(f64::from(*speed));
-                let mut drawn_at = None::<f64>;
+                let mut drawings = Throttle::new(RUN_REDRAW_MS);
                 *frames.borrow_mut() = Some(FrameLoop::start(move |t| {
-                    let drawing =
-                        d != Drive::ToTheEnd || drawn_at.is_none_or(|at| t - at >= RUN_REDRAW_MS);
+                    let drawing = d != Drive::ToTheEnd || drawings.ready(t);
                     let mut guard = session.borrow_mut();
                     let planner = &mut guard.1;
                     match d {
@@ -137,7 +136,7 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
                         drive_handle.set(Drive::Still);
                     }
                     if drawing || ended {
-                        drawn_at = Some(t);
+                        drawings.note(t);
                         *picked.borrow_mut() = false;
                         *version.borrow_mut() += 1;
                         refresh.force_update();

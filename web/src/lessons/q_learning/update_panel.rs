@@ -2,6 +2,7 @@
 
 use icepole::agents::QUpdate;
 use icepole::env::frozen_lake::Map;
+use icepole_lessons::animation::Throttle;
 use icepole_lessons::q_learning::view::describe_update;
 use yew::prelude::*;
 
@@ -21,12 +22,11 @@ const READABLE_SPEED: u32 = 10;
 /// [`READABLE_MS`]. Once training stops, the latest update shows at once.
 #[hook]
 pub fn use_readable_update(update: Option<QUpdate>, playing_at: Option<u32>) -> Option<QUpdate> {
-    let shown = use_mut_ref(|| (None, f64::NEG_INFINITY));
+    let shown = use_mut_ref(|| (None, Throttle::new(READABLE_MS)));
     let mut shown = shown.borrow_mut();
-    let now = now_ms();
     let fast = playing_at.is_some_and(|speed| speed > READABLE_SPEED);
-    if !fast || now - shown.1 >= READABLE_MS {
-        *shown = (update, now);
+    if shown.1.take(now_ms(), !fast) {
+        shown.0 = update;
     }
     shown.0
 }

@@ -100,3 +100,8 @@ frameCostTest('the FrozenLake random agent at 1000 steps a second', 'FrozenLake 
   '?lesson=frozenlake&seed=9&speed=1000', button('Play'), button('Pause'));
 frameCostTest('the DQN lesson training in a worker, drawing every 10th episode', 'DQN lesson training in a worker',
   '?lesson=dqn&seed=5&recipe=improved&draw_every=10', (page) => page.locator('.dqn-lesson .controls button').first());
+// Ten seeds of each recipe in two workers: what drawing the small multiples and the tally costs
+// the page's threads, the CPU the workers do not get on two cores.
+frameCostTest('the DQN lesson\'s ten seeds of each recipe in workers', 'DQN ten seeds of each recipe in workers',
+  '?lesson=dqn&seed=0', (page) => page.locator('.dqn-seeds').getByRole('button', { name: /^Train/ }),
+  (page) => page.locator('.dqn-seeds').getByRole('button', { name: 'Cancel' }));

@@ -5,10 +5,20 @@
 # stamped into the page and into the second bundle's module, so that a page left open across a
 # deploy can tell that the bundle it fetches now belongs to another build, and refuse to mix
 # them (web/src/app/lesson_bundle.rs). Running it again on its own output gives the same result.
+# First, in a release build, the JavaScript glue loses its comments and indentation
+# (scripts/strip-js-glue.mjs; 2.4 KB gzipped), with the page's integrity hash to match.
 set -euo pipefail
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 dir="${TRUNK_STAGING_DIR:?run by trunk}"
 cd "$dir"
 bundle=icepole-more.js
+if [ "${TRUNK_PROFILE:-}" = release ]; then
+  if command -v node >/dev/null; then
+    node "$here/strip-js-glue.mjs" --page index.html icepole-web-*.js "$bundle"
+  else
+    echo "trunk-post-build: no node, so the JavaScript glue stays as wasm-bindgen wrote it" >&2
+  fi
+fi
 stamp_line='export const ICEPOLE_BUILD'
 # Unstamped first, so that the version depends on the build's contents alone.
 sed -i "/^$stamp_line = /d" "$bundle"

@@ -136,9 +136,9 @@ const TD_INDEX = { q: 0, sarsa: 1, 'expected-sarsa': 2 };
 
 const DESCRIBE = {
   edge: "along the cliff's edge",
-  middle: 'one row away from the cliff',
+  middle: 'by the middle row, one row further from the cliff',
   top: 'along the top row, far from the cliff',
-  'no-goal': 'round in circles, never to the goal',
+  'no-goal': 'round in circles, never reaching the goal',
 };
 
 timingTest('three agents x 20 seeds race within a second without freezing the page', async (t) => {

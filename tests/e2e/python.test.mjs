@@ -143,7 +143,7 @@ test('DQN seeds: the seeds\' script lights each seed as it lands, with its solve
     assert.match(code, /same recipe in law, not in bits/);
     assert.match(code, /def train\(seed, log\):/, 'the one-run script\'s train() is taken in');
     assert.equal(code.match(/ {8}EPISODES=30,/g).length, 2, 'both recipes run the learner\'s episodes');
-    await page.getByRole('button', { name: 'Train 1 seeds of each recipe', exact: true }).click();
+    await page.getByRole('button', { name: 'Train 1 seed of each recipe', exact: true }).click();
     await page.waitForSelector('.dqn-seeds[data-phase="done"]', { timeout: 120_000 });
     assert.match(await page.locator('#seeds-code .code-line.active').innerText(), /after = train\(seed, log=/);
     // The seed lit is one the page has finished, with the page's verdict.

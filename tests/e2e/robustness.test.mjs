@@ -133,3 +133,24 @@ test('downloads are Blob URLs; imports past the limit and damaged stored runs ar
     assert.equal(await page.evaluate(() => localStorage.getItem('icepole.qlearning.v1')), '{"key": broken');
   });
 });
+
+test('a half-typed number survives the page redrawing around it', async (t) => {
+  // Yew writes each input's rendered value back at every render: a field rendered from its
+  // committed value lost what was being typed whenever anything else redrew the page.
+  await withApp(t, '?lesson=dqn&seed=5&recipe=improved', async ({ page }) => {
+    await waitForApp(page);
+    await page.locator('#seeds-count').fill('4');
+    // The lesson's own run redraws the lesson while the field waits, and so does a resize.
+    await page.getByRole('button', { name: 'Train', exact: true }).click();
+    await page.setViewportSize({ width: 1100, height: 800 });
+    await page.waitForTimeout(1000);
+    assert.equal(await page.locator('#seeds-count').inputValue(), '4', 'still as typed');
+    await page.locator('.dqn-lesson .controls button').first().click(); // pause the run
+    await page.locator('#seeds-count').press('Enter');
+    await page.getByRole('button', { name: 'Train 4 seeds of each recipe', exact: true }).waitFor();
+    await page.locator('#seeds-count').fill('0');
+    await page.locator('#seeds-count').press('Tab');
+    assert.match(await page.locator('.dqn-seeds .form-error').innerText(), /Seeds of each recipe/);
+    assert.equal(await page.locator('#seeds-count').inputValue(), '0', 'the refused value stays beside its message');
+  });
+});

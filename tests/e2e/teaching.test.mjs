@@ -269,8 +269,8 @@ test('DQN: predict how many seeds the lesson\'s recipe solves; the seeds answer'
     assert.equal(results.length, 6);
     assert.ok(answer.includes(`The lesson's recipe solved ${solved('lesson')} of 3 seeds`), answer);
     assert.ok(answer.includes(`the improved recipe solved ${solved('improved')} of 3`), answer);
-    const quarter = ['Fewer than a quarter', 'A quarter to a half', 'A half to three quarters', 'Three quarters or more'][Math.min(3, Math.floor((4 * solved('lesson')) / 3))];
-    assert.ok(answer.includes(`“${quarter}”`), answer);
+    const share = ['Fewer than a third', 'From a third to two thirds', 'From a third to two thirds', 'All of them'][solved('lesson')];
+    assert.ok(answer.includes(`“${share}”`), answer);
   });
 });
 

@@ -89,6 +89,9 @@ test('pause, resume and cancel, and leaving the lesson, leave nothing running', 
     assert.equal(await phase(page), 'cancelled');
     assert.equal(await liveWorkers(page), 0, 'cancel terminates every worker');
     const cancelled = await label();
+    assert.match(cancelled, /Seed 2[0-2]: cancelled/, 'a seed not over says it was cancelled');
+    assert.doesNotMatch(cancelled, /waiting|Seed \d+: episode/, cancelled);
+    assert.match(await page.locator('#seeds-status').innerText(), /before Cancel/);
     await page.waitForTimeout(1500);
     assert.equal(await label(), cancelled, 'no progress after cancel');
     // The lesson's own run: leaving the lesson terminates its worker.

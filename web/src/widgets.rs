@@ -5,6 +5,7 @@
 pub mod caption;
 pub mod chart_canvas;
 pub mod code_panel;
+pub mod draft;
 pub mod hyper_fields;
 pub mod lake_canvas;
 pub mod lake_fields;

@@ -17,7 +17,7 @@
 //! - [`race`]: every run on this thread, round robin, within a time budget, or handed out to
 //!   workers;
 //! - [`run_job`] and [`remote`]: one run in a worker, and its messages as bytes;
-//! - [`path_kind`]: which way a greedy path goes (the cliff's edge, one row up, the top row);
+//! - [`path_kind`]: which way a greedy path goes (the cliff's edge, the middle row, the top row);
 //! - [`prompt`]: the learner's guesses and the run's answer;
 //! - [`lab`]: the lesson's state machine (idle, training, finished);
 //! - [`picture`] and [`view`]: what the grids, the chart and the sentences show.

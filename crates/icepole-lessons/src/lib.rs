@@ -14,6 +14,7 @@
 //! - [`grid_picture`]: what a FrozenLake canvas shows;
 //! - [`animation`]: turning frame timestamps into simulation steps and time budgets;
 //! - [`stats`]: the summaries the charts plot;
+//! - [`counted`]: a count and its noun, singular for one;
 //! - [`files`]: the formats of saved runs and exported Q-tables;
 //! - [`jobs`]: training in a worker: the page's requests, the worker's reports, its loop.
 //! - [`python`]: each run as a Python script on Gymnasium and NumPy that prints what the page
@@ -22,6 +23,7 @@
 pub mod animation;
 pub mod cart_pole;
 pub mod cliff_walking;
+pub mod counted;
 pub mod dqn;
 pub mod files;
 pub mod frozen_lake;

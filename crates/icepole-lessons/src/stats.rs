@@ -21,19 +21,22 @@ pub fn moving_average(returns: &[f64], window: usize) -> Vec<f64> {
     out
 }
 
-/// Point-wise mean and mean -/+ one (population) standard deviation of equally long series;
-/// the shortest series sets the length.
+/// Point-wise mean and mean -/+ one (population) standard deviation of equally long series,
+/// the band kept within the lowest and highest series there: a skewed spread (most seeds at
+/// the optimum, one far below) would otherwise draw the band above a return no run reached.
+/// The shortest series sets the length.
 pub fn mean_band(series: &[Vec<f64>]) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
     let len = series.iter().map(Vec::len).min().unwrap_or(0);
     let n = series.len().max(1) as f64;
     let (mut mean, mut low, mut high) = (Vec::new(), Vec::new(), Vec::new());
     for i in 0..len {
-        let m = series.iter().map(|s| s[i]).sum::<f64>() / n;
-        let var = series.iter().map(|s| (s[i] - m).powi(2)).sum::<f64>() / n;
+        let at = || series.iter().map(|s| s[i]);
+        let m = at().sum::<f64>() / n;
+        let var = at().map(|v| (v - m).powi(2)).sum::<f64>() / n;
         let sd = var.sqrt();
         mean.push(m);
-        low.push(m - sd);
-        high.push(m + sd);
+        low.push((m - sd).max(at().fold(f64::INFINITY, f64::min)));
+        high.push((m + sd).min(at().fold(f64::NEG_INFINITY, f64::max)));
     }
     (mean, low, high)
 }
@@ -80,11 +83,17 @@ mod tests {
     }
 
     #[test]
-    fn band_is_mean_plus_minus_one_deviation() {
+    fn band_is_mean_plus_minus_one_deviation_within_the_series() {
         let (m, lo, hi) = mean_band(&[vec![0.0, 2.0], vec![2.0, 2.0]]);
         assert_eq!(m, vec![1.0, 2.0]);
         assert_eq!(lo, vec![0.0, 2.0]);
         assert_eq!(hi, vec![2.0, 2.0]);
+        // Three seeds at 1 and one at 0: mean 0.75, deviation 0.43, the band's top held at 1.
+        let skewed: Vec<Vec<f64>> = [1.0, 1.0, 1.0, 0.0].iter().map(|&v| vec![v]).collect();
+        let (m, lo, hi) = mean_band(&skewed);
+        assert_eq!(m, vec![0.75]);
+        assert!((lo[0] - (0.75 - 0.1875_f64.sqrt())).abs() < 1e-12);
+        assert_eq!(hi, vec![1.0]);
     }
 
     #[test]

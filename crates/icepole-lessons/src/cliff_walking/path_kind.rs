@@ -1,7 +1,8 @@
 //! Which way a greedy path goes. From the start every path must climb out of the bottom row
 //! (a step right falls off the cliff), so a path that reaches the goal is told apart by the
-//! highest row it climbs to: row 2 runs along the cliff's edge, row 1 keeps one row away, row 0
-//! is the top of the grid.
+//! highest row it climbs to: row 2 runs along the cliff's edge, row 1 is the middle row, one
+//! further away, and row 0 the top of the grid. The short and the long words share their
+//! phrases, so the guesses and the counts under the grids read alike.
 
 use icepole::env::cliff_walking::{COLS, Walk};
 
@@ -59,9 +60,9 @@ impl PathKind {
     pub fn short(self) -> &'static str {
         match self {
             PathKind::Edge => "along the edge",
-            PathKind::Middle => "one row up",
+            PathKind::Middle => "by the middle row",
             PathKind::Top => "by the top row",
-            PathKind::NoGoal => "short of the goal",
+            PathKind::NoGoal => "never reaching the goal",
         }
     }
 
@@ -69,9 +70,9 @@ impl PathKind {
     pub fn describe(self) -> &'static str {
         match self {
             PathKind::Edge => "along the cliff's edge",
-            PathKind::Middle => "one row away from the cliff",
+            PathKind::Middle => "by the middle row, one row further from the cliff",
             PathKind::Top => "along the top row, far from the cliff",
-            PathKind::NoGoal => "round in circles, never to the goal",
+            PathKind::NoGoal => "round in circles, never reaching the goal",
         }
     }
 }

@@ -7,6 +7,7 @@ use super::lab::CliffLab;
 use super::path_kind::PathKind;
 use super::picture::CliffPicture;
 use super::tally::Tally;
+use crate::counted::counted;
 use crate::stats::moving_average;
 
 /// Episodes each point of the chart averages over (after the mean over seeds).
@@ -49,7 +50,7 @@ pub struct CliffView {
     pub notes: Vec<String>,
 }
 
-/// `19 by the top row, 1 short of the goal` (the kinds that occur, most first).
+/// `19 by the top row, 1 never reaching the goal` (the kinds that occur, most first).
 fn kinds_sentence(mut counts: [usize; 4]) -> String {
     let mut words = Vec::new();
     // The largest count left each time (the first kind on ties), until none is left.
@@ -90,10 +91,11 @@ impl CliffView {
         let c = race.config();
         let done = t.episodes_done();
         let seeds = t.seeds();
+        let of_seeds = counted(seeds as u64, "seed");
         let ground = if c.slippery { "slippery" } else { "firm" };
         let settings = format!(
-            "3 agents x {seeds} seeds, {} episodes each, epsilon {}, alpha {}, gamma {}, {ground} ground",
-            c.episodes, c.epsilon, c.alpha, c.gamma
+            "3 agents x {}, {} episodes each, epsilon {}, alpha {}, gamma {}, {ground} ground",
+            of_seeds, c.episodes, c.epsilon, c.alpha, c.gamma
         );
         let recent = recent_means_sentence(t);
         let window = SETTLED.min(done);
@@ -112,7 +114,8 @@ impl CliffView {
             .map(|a| (a.name(), moving_average(t.means(a), SMOOTHING)))
             .collect();
         let chart_label = format!(
-            "Chart of the sum of rewards per episode, averaged over {seeds} seeds and smoothed over {SMOOTHING} episodes, for Q-learning, SARSA and Expected SARSA. {}",
+            "Chart of the sum of rewards per episode, averaged over {} and smoothed over {SMOOTHING} episodes, for Q-learning, SARSA and Expected SARSA. {}",
+            of_seeds,
             recent
                 .as_ref()
                 .map_or("No episode has finished yet.".to_string(), |m| {
@@ -126,7 +129,7 @@ impl CliffView {
                 let summary = if counts.iter().sum::<usize>() == 0 {
                     "no greedy path yet.".to_string()
                 } else {
-                    format!("greedy paths of {seeds} seeds: {}.", kinds_sentence(counts))
+                    format!("greedy paths of {of_seeds}: {}.", kinds_sentence(counts))
                 };
                 let label = format!(
                     "{}'s greedy paths on the 4 by 12 grid after {done} episodes. The cliff fills the bottom row between the start, bottom left, and the goal, bottom right. {} {summary}",
@@ -234,7 +237,7 @@ mod tests {
         assert!(v.notes[0].starts_with("This page runs at most 2000 episodes per run"));
         assert_eq!(
             kinds_sentence([0, 1, 19, 0]),
-            "19 by the top row, 1 one row up"
+            "19 by the top row, 1 by the middle row"
         );
     }
 }

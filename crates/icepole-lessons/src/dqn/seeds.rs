@@ -8,6 +8,7 @@ use icepole::limits::{PAGE_SEEDS, run_seeds};
 
 use super::params::{Overrides, Recipe};
 use super::report::{SeedEnd, SeedReport};
+use crate::counted::counted;
 use crate::jobs::request::JobRequest;
 
 /// Seeds per recipe unless the learner asks for another number: the lesson's ten.
@@ -22,6 +23,8 @@ pub enum RunState {
     Running,
     /// Over.
     Done(SeedEnd),
+    /// Stopped by Cancel before it ended (started or not: see its lengths).
+    Cancelled,
 }
 
 /// One seed of one recipe.
@@ -52,6 +55,9 @@ impl SeedRun {
         match &self.state {
             RunState::Done(SeedEnd::Unsolved { .. }) => "not solved".into(),
             RunState::Done(SeedEnd::Failed { .. }) => "failed".into(),
+            RunState::Cancelled if !self.lengths.is_empty() => {
+                format!("cancelled at {}", self.lengths.len())
+            }
             _ => self.verdict(),
         }
     }
@@ -66,6 +72,8 @@ impl SeedRun {
                 format!("not solved in {episodes} episodes")
             }
             RunState::Done(SeedEnd::Failed { why }) => format!("failed: {why}"),
+            RunState::Cancelled if self.lengths.is_empty() => "cancelled".into(),
+            RunState::Cancelled => format!("cancelled at episode {}", self.lengths.len()),
         }
     }
 }
@@ -81,6 +89,8 @@ pub struct Tally {
     pub solved_after: Vec<usize>,
     /// Seeds stopped by an error.
     pub failed: usize,
+    /// Seeds stopped by Cancel.
+    pub cancelled: usize,
 }
 
 impl Tally {
@@ -163,9 +173,13 @@ impl SeedRuns {
     }
 
     /// Takes in a report for run `index`. A report for another seed, or one that does not
-    /// follow on from the ones before, changes nothing and is an error.
+    /// follow on from the ones before, changes nothing and is an error; one for a cancelled
+    /// run (sent before its worker was stopped) changes nothing.
     pub fn apply(&mut self, index: usize, report: SeedReport) -> Result<(), String> {
         let run = self.runs.get_mut(index).ok_or("there is no such run")?;
+        if run.state == RunState::Cancelled {
+            return Ok(());
+        }
         if report.seed != run.seed || report.first_episode != run.lengths.len() {
             return Err("a report did not fit its seed's run".into());
         }
@@ -180,10 +194,26 @@ impl SeedRuns {
 
     /// Ends run `index` with an error (its worker stopped, say); the others go on.
     pub fn fail(&mut self, index: usize, why: String) {
-        if let Some(run) = self.runs.get_mut(index) {
+        if let Some(run) = self
+            .runs
+            .get_mut(index)
+            .filter(|r| r.state != RunState::Cancelled)
+        {
             run.state = RunState::Done(SeedEnd::Failed { why });
             self.landed = Some(index);
             self.changes[run.recipe as usize] += 1;
+        }
+    }
+
+    /// Stops every run not over yet, for good: none is handed out any more, and each says it
+    /// was cancelled.
+    pub fn cancel(&mut self) {
+        self.handed_out = self.order.len();
+        for run in &mut self.runs {
+            if matches!(run.state, RunState::Waiting | RunState::Running) {
+                run.state = RunState::Cancelled;
+                self.changes[run.recipe as usize] += 1;
+            }
         }
     }
 
@@ -237,9 +267,11 @@ impl SeedRuns {
             finished: 0,
             solved_after: Vec::new(),
             failed: 0,
+            cancelled: 0,
         };
         for run in self.runs.iter().filter(|r| r.recipe == recipe) {
             t.total += 1;
+            t.cancelled += usize::from(run.state == RunState::Cancelled);
             if let RunState::Done(end) = &run.state {
                 t.finished += 1;
                 match end {
@@ -267,10 +299,12 @@ impl SeedRuns {
     pub fn tally_sentence(&self) -> String {
         let part = |recipe: Recipe, name: &str| {
             let t = self.tally(recipe);
-            let so_far = if t.finished == t.total {
-                String::new()
-            } else {
+            let so_far = if t.cancelled > 0 {
+                format!(" before Cancel, {} finished", t.finished)
+            } else if t.finished < t.total {
                 format!(" so far, {} finished", t.finished)
+            } else {
+                String::new()
             };
             let median = t
                 .median()
@@ -282,7 +316,8 @@ impl SeedRuns {
                 String::new()
             };
             let (solved, total) = (t.solved_after.len(), t.total);
-            format!("{name} solved {solved} of {total} seeds{so_far}{median}{failed}")
+            let total = counted(total as u64, "seed");
+            format!("{name} solved {solved} of {total}{so_far}{median}{failed}")
         };
         format!(
             "{}; {}.",
@@ -442,5 +477,59 @@ mod tests {
         assert_eq!(s.runs()[1].verdict(), "failed: The worker stopped.");
         assert_eq!(s.runs()[1].short_verdict(), "failed");
         assert_eq!(s.runs()[0].short_verdict(), "not solved");
+    }
+
+    #[test]
+    fn cancel_stops_the_runs_not_over_and_says_so() {
+        let mut s = SeedRuns::new(0, 2, &Overrides::default()).unwrap();
+        // The improved recipe's seed 0 (run 2) and the lesson's seed 0 (run 0) are handed out.
+        let (first, second) = (s.next_request().unwrap().0, s.next_request().unwrap().0);
+        assert_eq!((first, second), (2, 0));
+        let partial = SeedReport {
+            end: None,
+            ..end_report(
+                0,
+                SeedEnd::Unsolved {
+                    episodes: 0,
+                    env_steps: 0,
+                },
+            )
+        };
+        s.apply(2, partial.clone()).unwrap();
+        s.apply(
+            0,
+            end_report(
+                0,
+                SeedEnd::Unsolved {
+                    episodes: 2,
+                    env_steps: 30,
+                },
+            ),
+        )
+        .unwrap();
+        let before = s.changes_of(Recipe::Improved);
+        s.cancel();
+        assert!(s.changes_of(Recipe::Improved) > before, "its charts redraw");
+        assert!(s.next_request().is_none(), "nothing more is handed out");
+        assert!(!s.is_finished(), "no answer is revealed");
+        assert_eq!(s.runs()[0].verdict(), "not solved in 2 episodes");
+        assert_eq!(s.runs()[2].verdict(), "cancelled at episode 2");
+        assert_eq!(s.runs()[2].short_verdict(), "cancelled at 2");
+        assert_eq!(s.runs()[3].verdict(), "cancelled");
+        assert_eq!(
+            s.tally_sentence(),
+            "The lesson's recipe solved 0 of 2 seeds before Cancel, 1 finished; the improved \
+             recipe solved 0 of 2 seeds before Cancel, 0 finished."
+        );
+        // A report already on its way when the worker was stopped changes nothing.
+        s.apply(
+            2,
+            SeedReport {
+                first_episode: 2,
+                ..partial
+            },
+        )
+        .unwrap();
+        assert_eq!(s.runs()[2].lengths.len(), 2);
     }
 }

@@ -6,15 +6,17 @@
 
 use super::params::Recipe;
 use super::seeds::SeedRuns;
+use crate::counted::counted;
 use crate::prediction::{Outcome, Question};
 
-/// The answers, as fractions of the seeds that solve: under a quarter, a quarter to under a
-/// half, a half to under three quarters, three quarters or more.
-const QUARTERS: [&str; 4] = [
-    "Fewer than a quarter",
-    "A quarter to a half",
-    "A half to three quarters",
-    "Three quarters or more",
+/// The answers, as fractions of the seeds that solve. No boundary falls on a half, where the
+/// lesson's own PyTorch runs land (5 of 10), and a third and two thirds belong to the middle
+/// answer, as its words say. The last answer is what one solved run leads a learner to expect.
+const SHARES: [&str; 4] = [
+    "Fewer than a third",
+    "From a third to two thirds",
+    "More than two thirds, but not all",
+    "All of them",
 ];
 
 /// The question, for `seeds` seeds of each recipe from `first_seed` on, each trained for up to
@@ -29,19 +31,25 @@ pub fn question(
     Question {
         id: "dqn-seeds",
         text: format!(
-            "The same network and the lesson's recipe, trained on {seeds} seeds (from seed \
+            "The same network and the lesson's recipe, trained on {} (from seed \
              {first_seed} on) for up to {episodes} episodes each. How many of the seeds solve \
-             CartPole, a mean survival of {solve_mean} steps over {window} episodes in a row?"
+             CartPole, a mean survival of {solve_mean} steps over {window} episodes in a row?",
+            counted(seeds, "seed")
         ),
-        choices: QUARTERS.iter().map(|c| c.to_string()).collect(),
-        run_label: format!("Run it: train {seeds} seeds of each recipe"),
+        choices: SHARES.iter().map(|c| c.to_string()).collect(),
+        run_label: format!("Run it: train {} of each recipe", counted(seeds, "seed")),
     }
 }
 
 /// The answer's index for `solved` of `total` seeds.
-fn quarter(solved: usize, total: usize) -> usize {
-    // 4 x solved / total, rounded down, without floats: the index of the quarter it falls in.
-    (4 * solved / total.max(1)).min(QUARTERS.len() - 1)
+fn share(solved: usize, total: usize) -> usize {
+    // In whole numbers, so that a third of 3 or 6 seeds is exact.
+    match 3 * solved {
+        _ if solved >= total => 3,
+        thrice if thrice > 2 * total => 2,
+        thrice if thrice >= total => 1,
+        _ => 0,
+    }
 }
 
 /// The answer, once every seed of both recipes is over (`None` before).
@@ -67,14 +75,14 @@ pub fn outcome(runs: &SeedRuns) -> Option<Outcome> {
         String::new()
     };
     Some(Outcome {
-        answer: quarter(lesson.solved_after.len(), lesson.total),
+        answer: share(lesson.solved_after.len(), lesson.total),
         because: format!(
-            "The lesson's recipe solved {} of {} seeds{}; on the same seeds the improved recipe \
+            "The lesson's recipe solved {} of {}{}; on the same seeds the improved recipe \
              solved {} of {}{}. Each seed is one draw of the network's first weights, the \
              exploration and the replay's batches, so one run tells little about a recipe: \
              compare recipes over many seeds.{failed}",
             lesson.solved_after.len(),
-            lesson.total,
+            counted(lesson.total as u64, "seed"),
             spread(&lesson),
             improved.solved_after.len(),
             improved.total,
@@ -135,13 +143,13 @@ mod tests {
     }
 
     #[test]
-    fn the_answer_is_the_quarter_the_lessons_tally_falls_in() {
-        // 5 of 10: the third answer, as in the lesson's own PyTorch runs.
+    fn the_answer_is_the_share_the_lessons_tally_falls_in() {
+        // 5 of 10, as in the lesson's own PyTorch runs: the middle answer, well inside it.
         let half = [
             true, false, true, false, true, false, true, false, true, false,
         ];
         let o = outcome(&ended(3, &half)).unwrap();
-        assert_eq!(o.answer, 2);
+        assert_eq!(o.answer, 1);
         assert!(
             o.because.starts_with(
                 "The lesson's recipe solved 5 of 10 seeds, the soonest after 100 trials and \
@@ -151,20 +159,15 @@ mod tests {
             "{}",
             o.because
         );
-        assert_eq!(outcome(&ended(0, &[false; 4])).unwrap().answer, 0);
-        assert_eq!(
-            outcome(&ended(0, &[true, false, false, false]))
-                .unwrap()
-                .answer,
-            1
-        );
-        assert_eq!(
-            outcome(&ended(0, &[true, true, true, false]))
-                .unwrap()
-                .answer,
-            3
-        );
-        assert_eq!(outcome(&ended(0, &[true])).unwrap().answer, 3);
+        // A third and two thirds are the middle answer's; all of them is the last.
+        let answer = |solved: &[bool]| outcome(&ended(0, solved)).unwrap().answer;
+        assert_eq!(answer(&[false; 4]), 0);
+        assert_eq!(answer(&[true, false, false, false]), 0, "a quarter");
+        assert_eq!(answer(&[true, false, false]), 1, "a third");
+        assert_eq!(answer(&[true, true, false]), 1, "two thirds");
+        assert_eq!(answer(&[true, true, true, false]), 2, "three quarters");
+        assert_eq!(answer(&[true]), 3);
+        assert_eq!(answer(&[true; 4]), 3);
         let one = outcome(&ended(0, &[false, true])).unwrap();
         assert!(
             one.because.contains("1 of 2 seeds, after 110 trials"),

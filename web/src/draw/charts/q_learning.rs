@@ -133,7 +133,7 @@ pub fn draw_band(
 ) -> ChartResult {
     let st = ChartStyle::fit(canvas, dark);
     if mean.is_empty() {
-        return Plot::empty(canvas, &st, caption, "Not run yet.");
+        return Plot::empty(canvas, &st, caption, "Press Compare to train the seeds.");
     }
     let mut legend = vec![
         ("mean".to_string(), AVERAGE_RGB, Mark::Line),

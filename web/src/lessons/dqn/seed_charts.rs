@@ -30,7 +30,7 @@ pub fn columns_for(window_width: u32) -> usize {
 }
 /// Height of one small chart (px).
 pub const PANEL_HEIGHT: u32 = 104;
-/// Room above each chart for its title (px).
+/// The least room above each chart for its title (layout px).
 const TITLE: f64 = 18.0;
 /// Space around each chart (px).
 const PAD: f64 = 6.0;
@@ -150,24 +150,38 @@ pub fn draw_seed_grid(
     // The canvas keeps its text state between draws (an empty chart's centred message).
     ctx.set_text_align("left");
     ctx.set_text_baseline("alphabetic");
-    // The page's font, a little under the charts' label size, in layout pixels.
-    ctx.set_font(&st.css_font_at((st.label_px() / zoom * 0.85).max(10.0), false));
-    for (i, run) in runs.iter().enumerate() {
+    // The page's font, a little under the charts' label size, in layout pixels, made smaller
+    // where the longest title would not fit its chart's width (five columns on a projector).
+    let titles: Vec<String> = runs
+        .iter()
+        .map(|run| format!("seed {}: {}", run.seed, run.short_verdict()))
+        .collect();
+    let mut font = (st.label_px() / zoom * 0.85).max(10.0);
+    ctx.set_font(&st.css_font_at(font, false));
+    let widest = titles
+        .iter()
+        .filter_map(|t| ctx.measure_text(t).ok())
+        .map(|m| m.width())
+        .fold(0.0, f64::max);
+    let room = cell_w - 2.0 * PAD;
+    if widest > room {
+        font = (font * room / widest).max(8.0);
+        ctx.set_font(&st.css_font_at(font, false));
+    }
+    // The title's band grows with a large font, so that its letters are not cut off above.
+    let title = TITLE.max(font * 1.35);
+    for (i, (run, name)) in runs.iter().zip(&titles).enumerate() {
         let (x0, y0) = ((i % columns) as f64 * cell_w, (i / columns) as f64 * cell_h);
         let area = (
             x0 + PAD,
-            y0 + TITLE,
+            y0 + title,
             cell_w - 2.0 * PAD,
-            cell_h - TITLE - PAD,
+            cell_h - title - PAD,
         );
         let span = episodes.max(run.lengths.len()).max(10) as f64;
         let top = run.lengths.iter().copied().max().unwrap_or(0).max(200) as f64 * 1.05;
         ctx.set_fill_style_str(&st.ink(1.0));
-        let _ = ctx.fill_text(
-            &format!("seed {}: {}", run.seed, run.short_verdict()),
-            x0 + PAD,
-            y0 + TITLE - 5.0,
-        );
+        let _ = ctx.fill_text(name, x0 + PAD, y0 + title - 0.25 * font - 2.0);
         ctx.set_line_width(1.0);
         ctx.set_stroke_style_str(&st.ink(0.5));
         ctx.stroke_rect(area.0, area.1, area.2, area.3);

@@ -13,6 +13,7 @@ use std::rc::Rc;
 
 use icepole::limits::PAGE_SEEDS;
 use icepole_lessons::animation::Throttle;
+use icepole_lessons::counted::counted;
 use icepole_lessons::dqn::params::Recipe;
 use icepole_lessons::dqn::report::SeedEnd;
 use icepole_lessons::dqn::seeds::{DEFAULT_SEEDS, RunState, SeedRuns};
@@ -34,6 +35,7 @@ use crate::platform::workers::backend;
 use crate::platform::workers::pool::{Pool, RunList};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
 use crate::widgets::code_panel::{CodePanelProps, code_panel};
+use crate::widgets::draft::Draft;
 use crate::widgets::lesson_text::LessonText;
 use crate::widgets::prediction::prediction_view;
 
@@ -71,6 +73,8 @@ enum Phase {
 /// Everything the panel keeps between renders.
 pub struct Seeds {
     count: u64,
+    /// The count as typed, until it is committed.
+    count_typed: Draft,
     /// The learner's prediction of how many of the lesson's seeds solve.
     guess: Option<usize>,
     error: Option<String>,
@@ -86,6 +90,7 @@ impl Default for Seeds {
     fn default() -> Self {
         Seeds {
             count: DEFAULT_SEEDS,
+            count_typed: Draft::default(),
             guess: None,
             error: None,
             runs: None,
@@ -149,7 +154,10 @@ impl SeedsHandle {
                 w.pool.iter().for_each(Pool::resume);
                 w.phase = Phase::Running;
             }
-            (2, _) => (w.pool, w.phase) = (None, Phase::Cancelled),
+            (2, _) => {
+                (w.pool, w.phase) = (None, Phase::Cancelled);
+                w.runs.iter().for_each(|r| r.borrow_mut().cancel());
+            }
             _ => {}
         }
         drop(w);
@@ -192,7 +200,10 @@ impl SeedsHandle {
                 let text = e.target_unchecked_into::<HtmlInputElement>().value();
                 let mut w = this.seeds.borrow_mut();
                 match PAGE_SEEDS.parse(&text) {
-                    Ok(n) => (w.count, w.error) = (n, None),
+                    Ok(n) => {
+                        (w.count, w.error) = (n, None);
+                        w.count_typed.clear();
+                    }
                     Err(why) => w.error = Some(format!("Seeds of each recipe: {why}.")),
                 }
                 drop(w);
@@ -239,9 +250,10 @@ impl SeedsHandle {
                 <div class="copy-row">
                     <label for="seeds-count">{ "Seeds of each recipe" }</label>
                     <input id="seeds-count" type="number" min="1" max={PAGE_SEEDS.max.to_string()}
-                        value={w.count.to_string()} onchange={on_count} disabled={busy} />
+                        value={w.count_typed.shown(w.count)} oninput={w.count_typed.oninput()}
+                        onchange={on_count} disabled={busy} />
                     <button type="button" onclick={act(0)} disabled={busy}>
-                        { format!("Train {} seeds of each recipe", w.count) }</button>
+                        { format!("Train {} of each recipe", counted(w.count, "seed")) }</button>
                     <button type="button" onclick={act(1)} disabled={!busy}>
                         { if w.phase == Phase::Paused { "Resume" } else { "Pause" } }</button>
                     <button type="button" onclick={act(2)} disabled={!busy}>{ "Cancel" }</button>
@@ -279,6 +291,12 @@ fn grid(
     columns: usize,
 ) -> Html {
     let mine = runs.map(|r| r.of(recipe)).unwrap_or_default();
+    // Fewer seeds than a row holds: one row of them, each chart wider, no empty columns.
+    let columns = if mine.is_empty() {
+        columns
+    } else {
+        columns.min(mine.len())
+    };
     // Redrawn only when this recipe's runs moved on: the lesson's recipe is over long before
     // the improved one, and its grid then stays as drawn.
     let moved = runs.map_or(0, |r| r.changes_of(recipe));

@@ -25,6 +25,7 @@ use crate::platform::frame_loop::FrameLoop;
 use crate::platform::media;
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
 use crate::widgets::code_panel::{CodePanelProps, code_panel};
+use crate::widgets::draft::use_draft;
 use crate::widgets::hyper_fields::HyperFields;
 use crate::widgets::lake_fields::{LakeFields, use_map_notice};
 use crate::widgets::lesson_text::LessonText;
@@ -196,9 +197,13 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
     };
     let on_toggle = drive_to(Drive::Playing);
     let on_run = drive_to(Drive::ToTheEnd);
+    // The state field's typed text; picking a state, there or on the picture, commits it.
+    let cell_typed = use_draft();
     let on_pick = {
         let (selected, version, picked) = (selected.clone(), version.clone(), picked.clone());
+        let typed = cell_typed.clone();
         Callback::from(move |state: usize| {
+            typed.clear();
             *version.borrow_mut() += 1;
             *picked.borrow_mut() = true;
             selected.set(state);
@@ -286,7 +291,8 @@ pub fn planning_lesson(props: &LessonProps) -> Html {
                     <div class="field">
                         <label for="plan-cell">{ format!("Backup of state (0 to {}): {}", n_states - 1, problem.state_name(chosen)) }</label>
                         <input id="plan-cell" type="number" min="0" max={(n_states - 1).to_string()} step="1"
-                            value={chosen.to_string()} onchange={on_pick_field} />
+                            value={cell_typed.shown(chosen as u64)} oninput={cell_typed.oninput()}
+                            onchange={on_pick_field} />
                     </div>
                 </div>
                 <div class="plan-picture-and-backup">

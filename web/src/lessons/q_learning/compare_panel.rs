@@ -7,6 +7,7 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
+use icepole_lessons::counted::counted;
 use icepole_lessons::jobs::report::{JobReport, q_learning_message};
 use icepole_lessons::jobs::request::JobRequest;
 use icepole_lessons::python::q_learning_compare;
@@ -23,6 +24,7 @@ use crate::platform::workers::backend;
 use crate::platform::workers::pool::{Pool, RunList};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
 use crate::widgets::code_panel::{CodePanelProps, code_panel};
+use crate::widgets::draft::use_draft;
 
 impl RunList for Comparison {
     fn next_request(&mut self) -> Option<(usize, JobRequest)> {
@@ -60,6 +62,7 @@ struct Work {
 #[function_component(CompareRuns)]
 pub fn compare_runs(props: &CompareRunsProps) -> Html {
     let seeds = use_state(|| 5u32);
+    let seeds_typed = use_draft();
     let work = use_mut_ref(Work::default);
     let refresh = use_force_update();
 
@@ -73,10 +76,11 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
     }
 
     let on_seeds = {
-        let seeds = seeds.clone();
+        let (seeds, typed) = (seeds.clone(), seeds_typed.clone());
         Callback::from(move |e: Event| {
             let v = e.target_unchecked_into::<HtmlInputElement>().value();
             if let Ok(n) = v.parse::<u32>() {
+                typed.clear();
                 seeds.set(n.clamp(1, MAX_SEEDS));
             }
         })
@@ -136,13 +140,12 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
     let chart = |index: usize| {
         let title = SIDE_NAMES[index];
         let side = result[index].clone();
-        let caption = format!("{title}: mean of {} seeds", side.averages.len());
+        let caption = match side.averages.len() {
+            0 => title.to_string(),
+            n => format!("{title}: mean of {}", counted(n as u64, "seed")),
+        };
         let label = side.describe(title);
         let draw: DrawChart = Rc::new(move |c: &HtmlCanvasElement| {
-            // Nothing to draw before the first comparison: keeps the lesson quick to open.
-            if side.averages.is_empty() {
-                return Ok(());
-            }
             let (m, lo, hi) = mean_band(&side.averages);
             draw_band(c, &caption, (&m, &lo, &hi), side.optimum, episodes, dark)
         });
@@ -160,7 +163,8 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
             <div class="copy-row">
                 <label for="compare-seeds">{ "Seeds per side" }</label>
                 <input id="compare-seeds" type="number" min="1" max={MAX_SEEDS.to_string()}
-                    value={seeds.to_string()} onchange={on_seeds} disabled={running} />
+                    value={seeds_typed.shown(u64::from(*seeds))} oninput={seeds_typed.oninput()}
+                    onchange={on_seeds} disabled={running} />
                 <button type="button" onclick={on_run} disabled={running}>{ "Compare" }</button>
             </div>
             <label for="compare-progress" class="progress-label">{ "Comparison progress" }</label>

@@ -189,6 +189,37 @@ impl Tally {
         &self.agents[agent_index(algorithm)].means
     }
 
+    /// What the chart draws for `algorithm`: [`Self::means`], and past them, while some of
+    /// its runs have not got as far, the mean over those of its runs that are over (each
+    /// episode over the runs that reached it, in seed order). Runs in workers land whole, so
+    /// without this the curve would stay empty until the last of them landed; once every run
+    /// is over it is [`Self::means`] again.
+    pub fn curve(&self, algorithm: TdAlgorithm) -> Vec<f64> {
+        let a = &self.agents[agent_index(algorithm)];
+        if a.finished.iter().all(|f| *f) {
+            // (A run stopped at the step limit ends the means early, and the curve with them.)
+            return a.means.clone();
+        }
+        let over: Vec<&Vec<f64>> = (0..self.seeds)
+            .filter(|&i| a.finished[i] && !a.failed[i])
+            .map(|i| &a.per_seed[i])
+            .collect();
+        let longest = over.iter().map(|s| s.len()).max().unwrap_or(0);
+        let mut curve = a.means.clone();
+        for episode in curve.len()..longest {
+            let reached = over.iter().filter_map(|s| s.get(episode));
+            let (sum, n) = reached.fold((0.0, 0), |(sum, n), v| (sum + v, n + 1));
+            curve.push(sum / f64::from(n));
+        }
+        curve
+    }
+
+    /// How many runs, of every agent, are over (failed ones included).
+    pub fn runs_over(&self) -> usize {
+        let over = |a: &AgentTally| a.finished.iter().filter(|f| **f).count();
+        self.agents.iter().map(over).sum()
+    }
+
     /// The mean of the last `window` values of [`Self::means`] (fewer if fewer), `None`
     /// before the first episode.
     pub fn recent_mean(&self, algorithm: TdAlgorithm, window: usize) -> Option<f64> {
@@ -301,6 +332,32 @@ mod tests {
         );
         assert_eq!(t.kind_counts(TdAlgorithm::Sarsa), [2, 0, 0, 0]);
         assert!(!t.is_finished());
+    }
+
+    #[test]
+    fn while_runs_land_whole_the_curve_averages_those_over() {
+        let over = |seed, sums: &[f64]| RunReport {
+            finished: true,
+            ..report(TdAlgorithm::QLearning, seed, 0, sums)
+        };
+        let mut t = Tally::new(3, false);
+        t.absorb(over(2, &[-30.0, -20.0]));
+        assert!(
+            t.means(TdAlgorithm::QLearning).is_empty(),
+            "seeds 0 and 1 have not run"
+        );
+        assert_eq!(t.curve(TdAlgorithm::QLearning), [-30.0, -20.0]);
+        assert_eq!(t.runs_over(), 1);
+        // Seed 0 over and seed 1 under way: where every seed has got, the mean over all of
+        // them; past that, over the runs that are over.
+        t.absorb(report(TdAlgorithm::QLearning, 1, 0, &[-100.0]));
+        t.absorb(over(0, &[-10.0, -40.0]));
+        assert_eq!(t.curve(TdAlgorithm::QLearning), [-140.0 / 3.0, -30.0]);
+        assert!(t.curve(TdAlgorithm::Sarsa).is_empty());
+        // Every run over: the means over every seed, and nothing past where one stopped.
+        t.absorb(over(1, &[-100.0]));
+        assert_eq!(t.means(TdAlgorithm::QLearning), [-140.0 / 3.0]);
+        assert_eq!(t.curve(TdAlgorithm::QLearning), [-140.0 / 3.0]);
     }
 
     #[test]

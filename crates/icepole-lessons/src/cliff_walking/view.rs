@@ -103,7 +103,13 @@ impl CliffView {
             (false, _) => {
                 format!("Ready: {settings}. Guess each agent's path below, then press Train.")
             }
-            (true, None) => format!("Training: {settings}."),
+            (true, None) => match t.runs_over() {
+                0 => format!("Training: {settings}."),
+                over => format!(
+                    "Training: {settings}. {over} of {} runs are over; until all are, each curve is the mean of its agent's runs that are.",
+                    3 * seeds
+                ),
+            },
             (true, Some(means)) => format!(
                 "Episode {done} of {} for every run. Mean sum of rewards over the last {window} episodes: {means}.",
                 c.episodes
@@ -111,16 +117,19 @@ impl CliffView {
         };
         let curves = TdAlgorithm::ALL
             .into_iter()
-            .map(|a| (a.name(), moving_average(t.means(a), SMOOTHING)))
+            .map(|a| (a.name(), moving_average(&t.curve(a), SMOOTHING)))
             .collect();
         let chart_label = format!(
             "Chart of the sum of rewards per episode, averaged over {} and smoothed over {SMOOTHING} episodes, for Q-learning, SARSA and Expected SARSA. {}",
             of_seeds,
-            recent
-                .as_ref()
-                .map_or("No episode has finished yet.".to_string(), |m| {
-                    format!("Over the last {window} episodes: {m}.")
-                })
+            match (&recent, t.runs_over()) {
+                (Some(m), _) => format!("Over the last {window} episodes: {m}."),
+                (None, 0) => "No episode has finished yet.".to_string(),
+                (None, over) => format!(
+                    "{over} of {} runs are over so far, and each curve averages its agent's.",
+                    3 * seeds
+                ),
+            }
         );
         let agents = TdAlgorithm::ALL
             .into_iter()

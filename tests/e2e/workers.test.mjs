@@ -102,6 +102,37 @@ test('pause, resume and cancel, and leaving the lesson, leave nothing running', 
   });
 });
 
+test('a button that disables itself hands the keyboard to its neighbour, and only then', async (t) => {
+  // A disabled button drops the focus to the page's body, and a screen reader with it.
+  await withApp(t, '?lesson=dqn&seed=20', async ({ page }) => {
+    await openDqn(page);
+    await setSeedCount(page, 2);
+    const focused = () => page.evaluate(() => document.activeElement?.textContent ?? null);
+    await page.getByRole('button', { name: 'Train 2 seeds of each recipe', exact: true }).focus();
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => document.querySelector('.dqn-seeds').dataset.phase === 'running');
+    await page.waitForFunction(() => document.activeElement?.textContent === 'Pause');
+    await page.keyboard.press('Enter');
+    assert.equal(await focused(), 'Resume', 'Pause stays enabled, so it keeps the focus');
+    await page.keyboard.press('Tab');
+    assert.equal(await focused(), 'Cancel');
+    await page.keyboard.press('Enter');
+    assert.equal(await phase(page), 'cancelled');
+    await page.waitForFunction(() => document.activeElement?.textContent === 'Train 2 seeds of each recipe');
+    // Focus the learner moved away (a click on the lesson's text) is not pulled back.
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => document.activeElement?.textContent === 'Pause');
+    await page.locator('.dqn-seeds h3').first().click();
+    const holder = () => page.evaluate(() => document.activeElement?.id || document.activeElement?.tagName);
+    const clicked = await holder(); // the lesson's <main>, focusable by script, or the body
+    assert.notEqual(clicked, 'BUTTON');
+    await page.evaluate(() => [...document.querySelectorAll('.dqn-seeds button')].find((b) => b.textContent === 'Cancel').click());
+    assert.equal(await phase(page), 'cancelled');
+    await page.waitForTimeout(200);
+    assert.equal(await holder(), clicked, 'the focus stays where the click put it');
+  });
+});
+
 test('a seed whose settings the core rejects is reported, and the others go on', async (t) => {
   // A replay memory of 10 is too small for the improved recipe's 1,000-step warm-up, not for
   // the lesson's recipe.

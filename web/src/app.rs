@@ -4,6 +4,7 @@
 //! the lesson's widgets remain.
 
 pub mod crash;
+pub mod focus_keeper;
 pub mod lesson_bundle;
 pub mod lesson_switch;
 pub mod shortcuts;

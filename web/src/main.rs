@@ -2,6 +2,7 @@
 #[cfg(target_arch = "wasm32")]
 fn main() {
     icepole_web::app::crash::install();
+    icepole_web::app::focus_keeper::keep_focus();
     yew::Renderer::<icepole_web::App>::new().render();
 }
 

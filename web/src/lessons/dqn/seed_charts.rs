@@ -1,6 +1,9 @@
 //! The small multiples of "ten seeds of each recipe": one small chart per seed, in rows of
-//! five (two on a phone, where five would leave each chart too narrow for its title), each with the survival of every episode so far (grey), its trailing-100 mean (blue)
-//! and the line that counts as solved (green), titled with the seed and how its run ended.
+//! five (two on a phone, where five would leave each chart too narrow for its title), each with
+//! the survival of every episode so far (grey), its trailing-100 mean (blue) and the line that
+//! counts as solved (green), titled with the seed and how its run ended. Every chart has the
+//! same scales, the recipe's most episodes across and its episode limit up, so that seeds
+//! compare at a glance; the panel's key says them once ([`key`]).
 //! Drawn with a few plain canvas calls in the chart style's colours and font and the DQN
 //! charts' series colours: twenty charts with axes and labels from the charting library
 //! would cost the page's first download about 2 KB, gzipped, for labels too small to read.
@@ -8,8 +11,9 @@
 use icepole_lessons::dqn::seeds::SeedRun;
 use icepole_lessons::stats::trailing_mean;
 use web_sys::{CanvasRenderingContext2d, HtmlCanvasElement};
+use yew::{Html, html};
 
-use crate::draw::chart_style::ChartStyle;
+use crate::draw::chart_style::{ChartStyle, Rgb, for_theme, rgba};
 use crate::draw::charts::dqn::{EPISODE_RGB, MEAN_RGB, SOLVED_RGB};
 use crate::platform::canvas::context_of;
 
@@ -118,18 +122,44 @@ fn line(
     ctx.stroke();
 }
 
+/// The top of every small chart's y axis for episodes of at most `max_steps` steps: a little
+/// above the limit, so that a run at the limit is not drawn on the frame.
+pub fn steps_axis_top(max_steps: usize) -> f64 {
+    max_steps.max(10) as f64 * 1.05
+}
+
+/// The key to the small multiples, once for both recipes: the scales they share and what each
+/// line is, in the lines' own colours.
+pub fn key((episodes, max_steps): (usize, usize), solved_at: f64, dark: bool) -> Html {
+    let swatch = |rgb: Rgb, what: &str| {
+        let style = format!("border-color:{}", rgba(for_theme(rgb, dark), 1.0));
+        html! { <span><span class="key-line" {style}></span>{ what }</span> }
+    };
+    html! {
+        <p class="seed-key">
+            { format!("Every small chart has episodes 1 to {episodes} across and the steps the pole \
+                stayed up, 0 to {max_steps}, upwards:") }
+            { swatch(EPISODE_RGB, "each episode") }
+            { swatch(MEAN_RGB, "mean of the last 100") }
+            { swatch(SOLVED_RGB, &format!("solved: mean {solved_at}")) }
+        </p>
+    }
+}
+
 /// Every run of one recipe on `canvas`, one small chart each in rows of `columns`, laid out
 /// [`LAYOUT_WIDTH`] wide and drawn at the canvas's displayed size; `episodes` sets the x axis
-/// (the recipe's most episodes), `solved_at` the solved line.
+/// (the recipe's most episodes), `max_steps` the y axis (its episode limit), `solved_at` the
+/// solved line.
 pub fn draw_seed_grid(
     canvas: &HtmlCanvasElement,
     runs: &[SeedRun],
-    episodes: usize,
+    (episodes, max_steps): (usize, usize),
     solved_at: f64,
     columns: usize,
     dark: bool,
 ) {
     let columns = columns.max(1);
+    let top = steps_axis_top(max_steps);
     let st = ChartStyle::fit(canvas, dark);
     let Some(ctx) = context_of(canvas) else {
         return;
@@ -179,7 +209,6 @@ pub fn draw_seed_grid(
             cell_h - title - PAD,
         );
         let span = episodes.max(run.lengths.len()).max(10) as f64;
-        let top = run.lengths.iter().copied().max().unwrap_or(0).max(200) as f64 * 1.05;
         ctx.set_fill_style_str(&st.ink(1.0));
         let _ = ctx.fill_text(name, x0 + PAD, y0 + title - 0.25 * font - 2.0);
         ctx.set_line_width(1.0);

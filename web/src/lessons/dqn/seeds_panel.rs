@@ -26,7 +26,7 @@ use icepole_lessons::settings::Settings;
 use web_sys::{HtmlCanvasElement, HtmlInputElement};
 use yew::prelude::*;
 
-use super::seed_charts::{LAYOUT_WIDTH, canvas_height, columns_for, draw_seed_grid};
+use super::seed_charts::{LAYOUT_WIDTH, canvas_height, columns_for, draw_seed_grid, key};
 use crate::draw::chart_style::ChartStyle;
 use crate::draw::plot::Plot;
 use crate::platform::clock::now_ms;
@@ -190,6 +190,8 @@ impl SeedsHandle {
         let runs = w.runs.as_ref().map(|r| r.borrow());
         let runs = runs.as_deref();
         let busy = matches!(w.phase, Phase::Running | Phase::Paused);
+        let (episodes, max_steps, solved_at) = shared_scales(s);
+        let scales = (episodes, max_steps);
         let act = |which: u8| {
             let (this, s) = (self.clone(), s.clone());
             Callback::from(move |_: MouseEvent| this.act(&s, which))
@@ -265,8 +267,9 @@ impl SeedsHandle {
                     <progress max="1" value={runs.map_or(0.0, SeedRuns::progress).to_string()} />
                 </label>
                 <p class="status" id="seeds-status" role="status">{ status }</p>
-                { grid(runs, Recipe::Lesson, s, w.started_at, columns) }
-                { grid(runs, Recipe::Improved, s, w.started_at, columns) }
+                { key(scales, solved_at, media::prefers_dark()) }
+                { grid(runs, Recipe::Lesson, s, w.started_at, (columns, scales)) }
+                { grid(runs, Recipe::Improved, s, w.started_at, (columns, scales)) }
                 { code_panel(CodePanelProps {
                     id: "seeds-code".into(),
                     template: DQN_SEEDS.into(),
@@ -283,12 +286,24 @@ impl SeedsHandle {
 
 /// One recipe's small multiples in rows of `columns`, their seeds' results in the canvas's
 /// accessible name. `started_at` tells one training of the seeds from the next.
+/// The scales both recipes' small multiples share, the most episodes and the longest episode
+/// limit of the two, so that the two grids compare as well as the seeds in each; and the
+/// solved line's mean (CartPole-v0's 195 in both recipes; no setting changes it).
+fn shared_scales(s: &Settings) -> (usize, usize, f64) {
+    let [lesson, improved] = [Recipe::Lesson, Recipe::Improved].map(|r| s.dqn.apply_to(r));
+    (
+        lesson.episodes.max(improved.episodes),
+        lesson.max_episode_steps.max(improved.max_episode_steps),
+        lesson.solve_mean,
+    )
+}
+
 fn grid(
     runs: Option<&SeedRuns>,
     recipe: Recipe,
     s: &Settings,
     started_at: f64,
-    columns: usize,
+    (columns, scales): (usize, (usize, usize)),
 ) -> Html {
     let mine = runs.map(|r| r.of(recipe)).unwrap_or_default();
     // Fewer seeds than a row holds: one row of them, each chart wider, no empty columns.
@@ -325,7 +340,7 @@ fn grid(
             let st = ChartStyle::fit(c, dark);
             return Plot::empty(c, &st, name, "No seeds have run yet.");
         }
-        draw_seed_grid(c, &mine, config.episodes, config.solve_mean, columns, dark);
+        draw_seed_grid(c, &mine, scales, config.solve_mean, columns, dark);
         Ok(())
     });
     html! {

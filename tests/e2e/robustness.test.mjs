@@ -154,3 +154,26 @@ test('a half-typed number survives the page redrawing around it', async (t) => {
     assert.equal(await page.locator('#seeds-count').inputValue(), '0', 'the refused value stays beside its message');
   });
 });
+
+test("the comparison's seed count out of range is refused with its range, not clamped", async (t) => {
+  await withApp(t, '?lesson=qlearning&seed=3', async ({ page }) => {
+    await waitForApp(page);
+    const field = page.locator('#compare-seeds');
+    await field.fill('25');
+    await field.press('Tab');
+    assert.match(await page.locator('#compare-seeds-error').innerText(),
+      /^Seeds per side: the number of seeds per side may be at most 20, not 25\.$/);
+    assert.equal(await field.getAttribute('aria-invalid'), 'true');
+    assert.equal(await field.inputValue(), '25', 'the refused value stays beside its message');
+    // Compare still says, and would run, the last count it took.
+    await page.getByRole('button', { name: 'Compare 5 seeds of each', exact: true }).waitFor();
+    await field.fill('0');
+    await field.press('Tab');
+    assert.match(await page.locator('#compare-seeds-error').innerText(), /must be at least 1, not 0/);
+    await field.fill('3');
+    await field.press('Tab');
+    await page.getByRole('button', { name: 'Compare 3 seeds of each', exact: true }).waitFor();
+    assert.equal(await page.locator('#compare-seeds-error').count(), 0);
+    assert.equal(await field.getAttribute('aria-invalid'), null);
+  });
+});

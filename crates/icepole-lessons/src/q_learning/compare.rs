@@ -4,13 +4,22 @@
 //! plots the mean of the runs' 50-episode moving averages inside a one-deviation band.
 
 use icepole::env::frozen_lake::Map;
+use icepole::limits::Limit;
 
 use super::remote::{CompareReport, CompareSummary, QRunSpec};
 use crate::jobs::request::JobRequest;
 use crate::settings::Settings;
 
-/// Most seeds per side.
-pub const MAX_SEEDS: u32 = 20;
+/// Seeds per side the page compares: the lesson's point shows with five, and twenty a side,
+/// forty runs, give a steady band (the page keeps every run's moving average).
+pub const SEEDS_PER_SIDE: Limit = Limit {
+    name: "the number of seeds per side",
+    min: 1,
+    max: 20,
+};
+
+/// Most seeds per side ([`SEEDS_PER_SIDE`]).
+pub const MAX_SEEDS: u32 = SEEDS_PER_SIDE.max as u32;
 
 /// The sides' names, slippery first, as the page titles their charts.
 pub const SIDE_NAMES: [&str; 2] = ["Slippery ice", "Firm ice"];

@@ -12,7 +12,7 @@ use icepole_lessons::jobs::report::{JobReport, q_learning_message};
 use icepole_lessons::jobs::request::JobRequest;
 use icepole_lessons::python::q_learning_compare;
 use icepole_lessons::python::templates::Q_LEARNING_COMPARE;
-use icepole_lessons::q_learning::compare::{Comparison, MAX_SEEDS, SIDE_NAMES};
+use icepole_lessons::q_learning::compare::{Comparison, MAX_SEEDS, SEEDS_PER_SIDE, SIDE_NAMES};
 use icepole_lessons::settings::Settings;
 use icepole_lessons::stats::mean_band;
 use web_sys::{HtmlCanvasElement, HtmlInputElement};
@@ -63,6 +63,7 @@ struct Work {
 pub fn compare_runs(props: &CompareRunsProps) -> Html {
     let seeds = use_state(|| 5u32);
     let seeds_typed = use_draft();
+    let seeds_error = use_state(|| None::<String>);
     let work = use_mut_ref(Work::default);
     let refresh = use_force_update();
 
@@ -75,13 +76,19 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
         });
     }
 
+    // A count out of range keeps what was typed, says the range, and Compare keeps the last
+    // good count until it is fixed.
     let on_seeds = {
-        let (seeds, typed) = (seeds.clone(), seeds_typed.clone());
+        let (seeds, typed, error) = (seeds.clone(), seeds_typed.clone(), seeds_error.clone());
         Callback::from(move |e: Event| {
             let v = e.target_unchecked_into::<HtmlInputElement>().value();
-            if let Ok(n) = v.parse::<u32>() {
-                typed.clear();
-                seeds.set(n.clamp(1, MAX_SEEDS));
+            match SEEDS_PER_SIDE.parse(&v) {
+                Ok(n) => {
+                    typed.clear();
+                    error.set(None);
+                    seeds.set(n as u32);
+                }
+                Err(why) => error.set(Some(format!("Seeds per side: {why}."))),
             }
         })
     };
@@ -164,9 +171,15 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
                 <label for="compare-seeds">{ "Seeds per side" }</label>
                 <input id="compare-seeds" type="number" min="1" max={MAX_SEEDS.to_string()}
                     value={seeds_typed.shown(u64::from(*seeds))} oninput={seeds_typed.oninput()}
-                    onchange={on_seeds} disabled={running} />
-                <button type="button" onclick={on_run} disabled={running}>{ "Compare" }</button>
+                    onchange={on_seeds} disabled={running}
+                    aria-invalid={seeds_error.is_some().then_some("true")}
+                    aria-describedby={seeds_error.is_some().then_some("compare-seeds-error")} />
+                <button type="button" onclick={on_run} disabled={running}>
+                    { format!("Compare {} of each", counted(u64::from(*seeds), "seed")) }</button>
             </div>
+            if let Some(message) = (*seeds_error).clone() {
+                <p class="error" id="compare-seeds-error" role="alert">{ message }</p>
+            }
             <label for="compare-progress" class="progress-label">{ "Comparison progress" }</label>
             <progress id="compare-progress" max="1" value={progress.to_string()} />
             if let Some(e) = error {
@@ -176,6 +189,12 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
                 { chart(0) }
                 { chart(1) }
             </div>
+            <p class="note">{ format!("An episode's return is discounted: reaching the goal in n \
+                steps pays gamma^(n-1), never reaching it 0. So a line (the seeds' mean of the \
+                50-episode moving average, in a band of one deviation) rises as the runs reach \
+                the goal more often and sooner, up to the flat line, value iteration's optimum. \
+                The captions count goals in each run's last {} episodes.",
+                props.settings.episodes / 10) }</p>
             { code_panel(CodePanelProps {
                 id: "compare-code".into(),
                 template: Q_LEARNING_COMPARE.into(),

@@ -190,11 +190,11 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
                 { chart(1) }
             </div>
             <p class="note">{ format!("An episode's return is discounted: reaching the goal in n \
-                steps pays gamma^(n-1), never reaching it 0. So a line (the seeds' mean of the \
-                50-episode moving average, in a band of one deviation) rises as the runs reach \
-                the goal more often and sooner, up to the flat line, value iteration's optimum. \
-                The captions count goals in each run's last {} episodes.",
-                props.settings.episodes / 10) }</p>
+                steps pays the discount gamma to the power n - 1, never reaching it 0. So a line \
+                (the seeds' mean of the 50-episode moving average, in a band of one deviation) \
+                rises as the runs reach the goal more often and sooner, up to the flat line, \
+                value iteration's optimum. The captions count goals in each run's last {} \
+                episodes.", props.settings.episodes / 10) }</p>
             { code_panel(CodePanelProps {
                 id: "compare-code".into(),
                 template: Q_LEARNING_COMPARE.into(),

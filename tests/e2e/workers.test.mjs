@@ -8,7 +8,7 @@
 // The live workers are counted by the page's root element's data-training-workers attribute.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { withApp, appBaseUrl, browser, speedTarget, seriousAxeViolations, timingTest, liveWorkers } from '../harness.mjs';
+import { withApp, waitForApp, appBaseUrl, browser, speedTarget, seriousAxeViolations, timingTest, liveWorkers } from '../harness.mjs';
 import { cliRuns, pageRuns, openDqn, setSeedCount, trainSeeds } from '../dqn-runs.mjs';
 
 await appBaseUrl();
@@ -130,6 +130,31 @@ test('a button that disables itself hands the keyboard to its neighbour, and onl
     assert.equal(await phase(page), 'cancelled');
     await page.waitForTimeout(200);
     assert.equal(await holder(), clicked, 'the focus stays where the click put it');
+  });
+});
+
+test('a button with nothing enabled beside it parks the focus on its section, then has it back', async (t) => {
+  // Compare disables itself and its field while it runs; the focus must not jump to a control
+  // further down the lesson.
+  await withApp(t, '?lesson=qlearning&seed=3', async ({ page }) => {
+    await waitForApp(page);
+    await page.getByRole('button', { name: 'Compare 5 seeds of each', exact: true }).focus();
+    // Where the focus is at each frame, from before the key press until it is back on Compare.
+    await page.evaluate(() => {
+      const where = (window.focusSeen = []);
+      const look = () => {
+        const a = document.activeElement;
+        const name = a === document.body ? 'body' : a.matches('section') ? `section.${a.className.split(' ').pop()}` : a.textContent;
+        if (where.at(-1) !== name) where.push(name);
+        if (!(name === 'Compare 5 seeds of each' && where.length > 1)) requestAnimationFrame(look);
+      };
+      look();
+    });
+    await page.keyboard.press('Enter');
+    await page.waitForFunction(() => window.focusSeen.length > 1 && window.focusSeen.at(-1) === 'Compare 5 seeds of each', null, { timeout: 30_000 });
+    const where = await page.evaluate(() => window.focusSeen);
+    assert.deepEqual(where, ['Compare 5 seeds of each', 'section.compare', 'Compare 5 seeds of each'], where.join(' > '));
+    assert.match(await page.locator('.compare').innerText(), /Firm ice: 5 runs/);
   });
 });
 

@@ -1,10 +1,11 @@
-// Strips wasm-bindgen's JavaScript glue of its comments and indentation, after Trunk's build:
-// 2.4 KB of the whole app gzipped. Trunk's own minifier cannot parse the glue (it gives up with
-// a warning), and no other minifier is installed. So this changes only what cannot change the
-// program: lines that are wholly a comment are dropped, and every line loses its leading
-// whitespace. Either is safe only where no string or template literal spans lines, so a file
-// with a line that ends inside one (an odd number of backticks, a trailing backslash) is left
-// as it is, and so is any file whose result Node cannot parse as a module.
+// Strips wasm-bindgen's JavaScript glue, and our own JavaScript snippets, of their comments and
+// indentation, after Trunk's build: 2.4 KB of the whole app gzipped. Trunk's own minifier cannot
+// parse the glue (it gives up with a warning), and no other minifier is installed. So this
+// changes only what cannot change the program: lines that are wholly a comment are dropped, and
+// every line loses its leading whitespace. Either is safe only where no string or template
+// literal spans lines, so a file with a line that ends inside one (an odd number of backticks, a
+// trailing backslash) is left as it is, and so is any file whose result Node cannot parse as a
+// module.
 //
 // Trunk's page preloads the first bundle's glue with a subresource-integrity hash: a stripped
 // file's hash is replaced in the page given with --page.
@@ -75,6 +76,7 @@ for (const file of page ? args.slice(2) : args) {
     console.warn(`strip-js-glue: ${file} left as it is (a literal spans lines, or the result does not parse)`);
     continue;
   }
+  if (result.length >= source.length) continue; // nothing to strip (a one-line snippet)
   writeFileSync(file, result);
   if (page && result !== source) {
     const html = readFileSync(page, 'utf8');

@@ -5,8 +5,8 @@
 # stamped into the page and into the second bundle's module, so that a page left open across a
 # deploy can tell that the bundle it fetches now belongs to another build, and refuse to mix
 # them (web/src/app/lesson_bundle.rs). Running it again on its own output gives the same result.
-# First, in a release build, the JavaScript glue loses its comments and indentation
-# (scripts/strip-js-glue.mjs; 2.4 KB gzipped), with the page's integrity hash to match.
+# First, in a release build, the JavaScript glue and our own snippets lose their comments and
+# indentation (scripts/strip-js-glue.mjs; 2.4 KB gzipped), with the page's integrity hash to match.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 dir="${TRUNK_STAGING_DIR:?run by trunk}"
@@ -14,7 +14,8 @@ cd "$dir"
 bundle=icepole-more.js
 if [ "${TRUNK_PROFILE:-}" = release ]; then
   if command -v node >/dev/null; then
-    node "$here/strip-js-glue.mjs" --page index.html icepole-web-*.js "$bundle"
+    mapfile -t snippets < <(find snippets -name '*.js' 2>/dev/null)
+    node "$here/strip-js-glue.mjs" --page index.html icepole-web-*.js "$bundle" "${snippets[@]}"
   else
     echo "trunk-post-build: no node, so the JavaScript glue stays as wasm-bindgen wrote it" >&2
   fi

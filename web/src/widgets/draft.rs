@@ -6,6 +6,7 @@
 use std::cell::RefCell;
 use std::rc::Rc;
 
+use icepole::limits::Limit;
 use web_sys::HtmlInputElement;
 use yew::prelude::*;
 
@@ -35,6 +36,16 @@ impl Draft {
     /// rejected value is not cleared, so the learner sees what the message is about.)
     pub fn clear(&self) {
         *self.0.borrow_mut() = None;
+    }
+
+    /// Commits `text`, a count the field labelled `label` holds within `limit`: the count, and
+    /// the draft forgotten; or the message that says the limit, and the draft kept beside it.
+    pub fn commit(&self, text: &str, limit: &Limit, label: &str) -> Result<u64, String> {
+        let count = limit
+            .parse(text)
+            .map_err(|why| format!("{label}: {why}."))?;
+        self.clear();
+        Ok(count)
     }
 }
 

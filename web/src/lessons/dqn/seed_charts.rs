@@ -124,7 +124,7 @@ fn line(
 
 /// The top of every small chart's y axis for episodes of at most `max_steps` steps: a little
 /// above the limit, so that a run at the limit is not drawn on the frame.
-pub fn steps_axis_top(max_steps: usize) -> f64 {
+fn steps_axis_top(max_steps: usize) -> f64 {
     max_steps.max(10) as f64 * 1.05
 }
 

@@ -201,12 +201,12 @@ impl SeedsHandle {
             Callback::from(move |e: Event| {
                 let text = e.target_unchecked_into::<HtmlInputElement>().value();
                 let mut w = this.seeds.borrow_mut();
-                match PAGE_SEEDS.parse(&text) {
-                    Ok(n) => {
-                        (w.count, w.error) = (n, None);
-                        w.count_typed.clear();
-                    }
-                    Err(why) => w.error = Some(format!("Seeds of each recipe: {why}.")),
+                match w
+                    .count_typed
+                    .commit(&text, &PAGE_SEEDS, "Seeds of each recipe")
+                {
+                    Ok(n) => (w.count, w.error) = (n, None),
+                    Err(message) => w.error = Some(message),
                 }
                 drop(w);
                 this.refresh.force_update();
@@ -284,8 +284,6 @@ impl SeedsHandle {
     }
 }
 
-/// One recipe's small multiples in rows of `columns`, their seeds' results in the canvas's
-/// accessible name. `started_at` tells one training of the seeds from the next.
 /// The scales both recipes' small multiples share, the most episodes and the longest episode
 /// limit of the two, so that the two grids compare as well as the seeds in each; and the
 /// solved line's mean (CartPole-v0's 195 in both recipes; no setting changes it).
@@ -298,6 +296,9 @@ fn shared_scales(s: &Settings) -> (usize, usize, f64) {
     )
 }
 
+/// One recipe's small multiples in rows of `columns`, drawn to the
+/// shared `scales`, their seeds' results in the canvas's
+/// accessible name. `started_at` tells one training of the seeds from the next.
 fn grid(
     runs: Option<&SeedRuns>,
     recipe: Recipe,

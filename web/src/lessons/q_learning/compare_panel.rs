@@ -82,13 +82,12 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
         let (seeds, typed, error) = (seeds.clone(), seeds_typed.clone(), seeds_error.clone());
         Callback::from(move |e: Event| {
             let v = e.target_unchecked_into::<HtmlInputElement>().value();
-            match SEEDS_PER_SIDE.parse(&v) {
+            match typed.commit(&v, &SEEDS_PER_SIDE, "Seeds per side") {
                 Ok(n) => {
-                    typed.clear();
                     error.set(None);
                     seeds.set(n as u32);
                 }
-                Err(why) => error.set(Some(format!("Seeds per side: {why}."))),
+                Err(message) => error.set(Some(message)),
             }
         })
     };

@@ -11,6 +11,8 @@ use icepole::env::frozen_lake::{Direction, FrozenLake, Tile};
 use icepole::rng::Pcg64;
 use rand_core::SeedableRng;
 
+use crate::counted::counted;
+
 /// The most walks [`first_goal`] tries before it gives up.
 pub const MAX_WALKS: u64 = 10_000;
 
@@ -120,21 +122,21 @@ impl LabelWalk {
     /// What the walk told the agent, in a sentence.
     pub fn summary(&self) -> String {
         let n = self.steps.len();
-        let moves = if n == 1 { "move" } else { "moves" };
+        let moves = counted(n as u64, "move");
         match self.end {
             WalkEnd::Goal => format!(
-                "Seed {}: {n} {moves}, and the last one, onto the goal, paid 1; the {} before it \
+                "Seed {}: {moves}, and the last one, onto the goal, paid 1; the {} before it \
                  paid 0. The 1 does not say which of them were right.",
                 self.seed,
                 n - 1
             ),
             WalkEnd::Hole => format!(
-                "Seed {}: {n} {moves}, every reward 0, then a hole. Nothing says which move was \
+                "Seed {}: {moves}, every reward 0, then a hole. Nothing says which move was \
                  the mistake, or that any of the others was good.",
                 self.seed
             ),
             WalkEnd::OutOfTime => format!(
-                "Seed {}: {n} {moves}, every reward 0, until the 100-step limit.",
+                "Seed {}: {moves}, every reward 0, until the 100-step limit.",
                 self.seed
             ),
         }

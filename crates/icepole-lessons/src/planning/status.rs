@@ -7,6 +7,7 @@ use icepole::agents::planning::WORK_BUDGET;
 use super::backup::value_text;
 use super::problem::Problem;
 use super::session::{Outcome, Session};
+use crate::counted::counted;
 use crate::settings::PlanMethod;
 
 /// `0.0123` from a thousandth up, `1.2e-5` below, `0` for zero.
@@ -71,10 +72,9 @@ pub(super) fn status(s: &Session, v_start: f64) -> String {
                 .filter(|i| i.after_sweep == sweeps && s.method() == PlanMethod::Policy);
             match just_improved {
                 Some(i) => format!(
-                    "Improvement {} changed the action in {} state{} (outlined); the next steps evaluate the new policy. {start}.",
+                    "Improvement {} changed the action in {} (outlined); the next steps evaluate the new policy. {start}.",
                     i.number,
-                    i.changed.len(),
-                    if i.changed.len() == 1 { "" } else { "s" }
+                    counted(i.changed.len() as u64, "state"),
                 ),
                 None if s.method() == PlanMethod::Policy => format!(
                     "Evaluating policy {}: sweep {sweeps}, largest change {}. {start}.",

@@ -27,7 +27,7 @@ pub fn nice_step(span: f64, max_ticks: usize, whole: bool) -> f64 {
         1.0
     };
     let raw = span / intervals as f64;
-    let mut power = 10f64.powf(raw.log10().floor());
+    let mut power = libm::pow(10.0, libm::log10(raw).floor());
     loop {
         for m in NICE {
             let step = m * power;
@@ -104,7 +104,7 @@ impl Axis {
 pub fn decimals(step: f64) -> usize {
     (0..6)
         .find(|&d| {
-            let scaled = step * 10f64.powi(d as i32);
+            let scaled = step * libm::pow(10.0, d as f64);
             (scaled - scaled.round()).abs() < 1e-6 * scaled.abs().max(1.0)
         })
         .unwrap_or(6)

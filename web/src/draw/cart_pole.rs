@@ -96,7 +96,7 @@ pub fn scene(state: [f64; 4]) -> Scene {
         to_canvas(r, b),
     ];
     // Gymnasium rotates the pole's local rectangle by -theta, so a positive angle leans right.
-    let (s, c) = state[2].sin_cos();
+    let (s, c) = libm::sincos(state[2]);
     let rotate = |u: f64, v: f64| to_canvas(cart_x + u * c + v * s, AXLE_Y - u * s + v * c);
     let (w, v_low, v_high) = (
         POLE_HALF_WIDTH,
@@ -270,8 +270,8 @@ fn draw_limits(
         ctx.begin_path();
         ctx.move_to(ax, ay);
         ctx.line_to(
-            ax + sign * reach * THETA_LIMIT.sin(),
-            ay - reach * THETA_LIMIT.cos(),
+            ax + sign * reach * libm::sin(THETA_LIMIT),
+            ay - reach * libm::cos(THETA_LIMIT),
         );
         ctx.stroke();
     }

@@ -99,7 +99,7 @@ pub fn describe(c: &DqnConfig) -> Vec<String> {
         EpsilonSchedule::LessonLogDecay { min, decay } => {
             // The lesson's log term, 1 - log10((e + 1) decay), reaches the floor first.
             let floor_from = (0..c.episodes)
-                .find(|&e| 1.0 - ((e as f64 + 1.0) * decay).log10() <= min)
+                .find(|&e| 1.0 - libm::log10((e as f64 + 1.0) * decay) <= min)
                 .unwrap_or(c.episodes);
             format!("an epsilon that falls per episode to {min} by episode {floor_from}")
         }

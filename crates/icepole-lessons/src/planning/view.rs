@@ -127,7 +127,7 @@ impl PlanningView {
                 .iter()
                 .map(|p| {
                     let log = if p.delta > 0.0 {
-                        p.delta.log10()
+                        libm::log10(p.delta)
                     } else {
                         LOG_FLOOR
                     };
@@ -139,7 +139,7 @@ impl PlanningView {
                 .iter()
                 .map(|i| (i.after_sweep as f64, i.changed.is_empty()))
                 .collect(),
-            tolerance: session.tolerance().log10(),
+            tolerance: libm::log10(session.tolerance()),
         };
         let chart_label = match session.deltas().last() {
             None => {

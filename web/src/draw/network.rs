@@ -63,7 +63,7 @@ pub fn thresholds(weights: &[f64]) -> [f64; LEVELS - 1] {
         .map(|w| w.abs())
         .filter(|m| m.is_finite())
         .collect();
-    magnitudes.sort_by(|a, b| b.total_cmp(a));
+    magnitudes.sort_unstable_by(|a, b| b.total_cmp(a));
     let mut out = [f64::INFINITY; LEVELS - 1];
     let mut rank = 0;
     for (level, count) in STRONGEST.iter().enumerate() {

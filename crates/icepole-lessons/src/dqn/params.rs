@@ -374,8 +374,9 @@ impl Overrides {
     /// Sets `param`.
     pub fn set(&mut self, param: DqnParam, value: f64) {
         self.values.retain(|(p, _)| *p != param);
-        self.values.push((param, value.to_bits()));
-        self.values.sort_by_key(|(p, _)| *p);
+        // Kept in order by inserting in place: no instance of the standard sort for this.
+        let at = self.values.partition_point(|(p, _)| *p < param);
+        self.values.insert(at, (param, value.to_bits()));
     }
 
     /// Forgets every override (back to the recipe's defaults).

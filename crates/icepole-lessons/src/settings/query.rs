@@ -65,9 +65,10 @@ pub const FRESH_SEED: &str = "a fresh random seed";
 pub fn parse(pairs: &[(String, String)]) -> Parsed {
     let mut s = Settings::default();
     let mut has_seed = false;
-    // (pair index, reason) of every value not used; named after the loop, once the values in
-    // use are known.
-    let mut rejected = Vec::new();
+    // Why each pair's value is not used, if it is not, by the pair's index: named after the
+    // loop, once the values in use are known, and in the link's order. (Indexed rather than
+    // sorted: no instance of the standard sort in the wasm for this.)
+    let mut rejected: Vec<Option<NoticeReason>> = pairs.iter().map(|_| None).collect();
     let mut accepted: Vec<(usize, &str)> = Vec::new();
     let mut widget = None;
     for (index, (name, value)) in pairs.iter().enumerate() {
@@ -111,9 +112,9 @@ pub fn parse(pairs: &[(String, String)]) -> Parsed {
             },
         };
         if !ok {
-            rejected.push((index, NoticeReason::Invalid));
+            rejected[index] = Some(NoticeReason::Invalid);
         } else if let Some(slot) = accepted.iter_mut().find(|(_, n)| *n == name.as_str()) {
-            rejected.push((slot.0, NoticeReason::Repeated));
+            rejected[slot.0] = Some(NoticeReason::Repeated);
             slot.0 = index;
         } else {
             accepted.push((index, name.as_str()));
@@ -122,7 +123,7 @@ pub fn parse(pairs: &[(String, String)]) -> Parsed {
     if let Some((index, name)) = widget {
         match s.lesson.widgets().iter().find(|w| **w == name) {
             Some(w) => s.widget = Some(*w),
-            None => rejected.push((index, NoticeReason::Invalid)),
+            None => rejected[index] = Some(NoticeReason::Invalid),
         }
     }
     // The learning settings the link did not give are the lesson's own.
@@ -132,17 +133,16 @@ pub fn parse(pairs: &[(String, String)]) -> Parsed {
             s.take_default(key, defaults);
         }
     }
-    rejected.sort_by_key(|(index, _)| *index);
     let notices = rejected
         .into_iter()
-        .map(|(index, reason)| {
-            let (name, value) = &pairs[index];
-            Notice {
+        .zip(pairs)
+        .filter_map(|(reason, (name, value))| {
+            Some(Notice {
                 name: name.clone(),
                 value: value.clone(),
                 used: used_value(name, &s, has_seed),
-                reason,
-            }
+                reason: reason?,
+            })
         })
         .collect();
     Parsed {

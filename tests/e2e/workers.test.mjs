@@ -133,6 +133,37 @@ test('a button that disables itself hands the keyboard to its neighbour, and onl
   });
 });
 
+test('P trains, pauses and resumes the seeds from within their panel, and the lesson\'s run elsewhere', async (t) => {
+  await withApp(t, '?lesson=dqn&seed=20', async ({ page }) => {
+    await openDqn(page);
+    await setSeedCount(page, 2);
+    const lessonToggle = page.locator('.dqn-lesson .controls [data-shortcut="toggle"]');
+    await page.getByRole('button', { name: 'Train 2 seeds of each recipe', exact: true }).focus();
+    await page.keyboard.press('p');
+    await page.waitForFunction(() => document.querySelector('.dqn-seeds').dataset.phase === 'running');
+    assert.equal(await lessonToggle.innerText(), 'Train', 'the lesson\'s own run has not started');
+    // The focus keeper hands the focus to Pause, still in the panel: P pauses, then resumes.
+    await page.waitForFunction(() => document.activeElement?.textContent === 'Pause');
+    await page.keyboard.press('p');
+    assert.equal(await phase(page), 'paused');
+    await page.keyboard.press('p');
+    assert.equal(await phase(page), 'running');
+    // From the seeds' code panel, inside theirs, too.
+    await page.locator('.dqn-seeds summary').first().focus();
+    await page.keyboard.press('p');
+    assert.equal(await phase(page), 'paused');
+    assert.equal(await lessonToggle.innerText(), 'Train');
+    // Outside the panel P is the lesson's own Train, and leaves the seeds as they are.
+    await lessonToggle.focus();
+    await page.keyboard.press('p');
+    await page.waitForFunction(() => document.querySelector('.dqn-lesson .controls [data-shortcut="toggle"]').textContent === 'Pause training');
+    assert.equal(await phase(page), 'paused');
+    await page.keyboard.press('p');
+    await page.getByRole('button', { name: 'Cancel' }).click();
+    assert.equal(await phase(page), 'cancelled');
+  });
+});
+
 test('a button with nothing enabled beside it parks the focus on its section, then has it back', async (t) => {
   // Compare disables itself and its field while it runs; the focus must not jump to a control
   // further down the lesson.

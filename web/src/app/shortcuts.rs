@@ -1,5 +1,6 @@
 //! Keyboard shortcuts for the lesson on screen: P plays or pauses, S steps, R resets, ? lists
-//! them. They press the lesson's own buttons (marked `data-shortcut` by the play controls), so
+//! them. They press the lesson's own buttons (marked `data-shortcut`: the play controls, and
+//! the Train and Pause of a panel that trains on its own, pressed from inside it), so
 //! they work in every lesson, the second bundle's too, and do nothing a button would not do.
 //! A key typed into a field, or pressed with Ctrl, Alt or Meta, is left alone, so text entry
 //! and screen readers' own keys keep working; the overlay can turn the single keys off for the
@@ -17,7 +18,7 @@ use crate::platform::storage;
 pub const SHORTCUTS: [(&str, &str, &str); 3] = [
     (
         "P",
-        "Play or pause (Train or pause, in the training lessons)",
+        "Play or pause: Train or Pause in the training lessons (a panel's own, while the focus is in it)",
         "toggle",
     ),
     ("S", "One step", "step"),
@@ -56,13 +57,22 @@ fn belongs_elsewhere(event: &KeyboardEvent) -> bool {
         || target.is_content_editable()
 }
 
-/// Presses the first enabled button marked `data-shortcut="{which}"` in the lesson.
+/// Presses the first enabled button marked `data-shortcut="{which}"`. A panel marked
+/// `data-own-shortcuts` (the DQN seeds', with its own Train and Pause) has its buttons pressed
+/// only while the focus is inside it, and then only those; anywhere else the lesson's own.
 fn press(which: &str) -> bool {
     let Some(document) = web_sys::window().and_then(|w| w.document()) else {
         return false;
     };
-    let selector = format!("#lesson [data-shortcut=\"{which}\"]:not([disabled])");
-    match document.query_selector(&selector).ok().flatten() {
+    let enabled = format!("[data-shortcut=\"{which}\"]:not([disabled])");
+    let panel = document
+        .active_element()
+        .and_then(|a| a.closest("#lesson [data-own-shortcuts]").ok().flatten());
+    let button = match panel {
+        Some(panel) => panel.query_selector(&enabled),
+        None => document.query_selector(&format!("#lesson {enabled}:not([data-own-shortcuts] *)")),
+    };
+    match button.ok().flatten() {
         Some(button) => button.dyn_into::<HtmlElement>().map(|b| b.click()).is_ok(),
         None => false,
     }

@@ -242,7 +242,9 @@ impl SeedsHandle {
         let phase_id = ["idle", "running", "paused", "done", "cancelled"][w.phase as usize];
         let (active, live) = runs.map_or((None, Vec::new()), dqn_seeds::lit);
         html! {
+            // data-own-shortcuts: P presses this panel's Train and Pause while the focus is in it.
             <section class="widget dqn-seeds" aria-labelledby="seeds-title" data-phase={phase_id}
+                data-own-shortcuts=""
                 data-results={runs.map(results_attribute).unwrap_or_default()}>
                 <h3 id="seeds-title">{ "Many seeds of each recipe" }</h3>
                 if !s.embed {
@@ -254,9 +256,11 @@ impl SeedsHandle {
                     <input id="seeds-count" type="number" min="1" max={PAGE_SEEDS.max.to_string()}
                         value={w.count_typed.shown(w.count)} oninput={w.count_typed.oninput()}
                         onchange={on_count} disabled={busy} />
-                    <button type="button" onclick={act(0)} disabled={busy}>
+                    <button type="button" onclick={act(0)} disabled={busy} data-shortcut="toggle"
+                        aria-keyshortcuts="p">
                         { format!("Train {} of each recipe", counted(w.count, "seed")) }</button>
-                    <button type="button" onclick={act(1)} disabled={!busy}>
+                    <button type="button" onclick={act(1)} disabled={!busy} data-shortcut="toggle"
+                        aria-keyshortcuts="p">
                         { if w.phase == Phase::Paused { "Resume" } else { "Pause" } }</button>
                     <button type="button" onclick={act(2)} disabled={!busy}>{ "Cancel" }</button>
                 </div>

@@ -96,7 +96,7 @@ test('NaN, negative and huge hyperparameters get messages and change nothing', a
       await lr.fill(typed);
       await lr.press('Enter');
       await lr.blur();
-      assert.match(await page.locator('.dqn-form .form-error').innerText(), message);
+      assert.match(await page.locator('.dqn-form .error').innerText(), message);
       assert.equal(await lr.getAttribute('aria-invalid'), 'true');
       assert.ok(!page.url().includes('lr='), `the URL keeps the old value: ${page.url()}`);
     }

@@ -150,7 +150,7 @@ test('a half-typed number survives the page redrawing around it', async (t) => {
     await page.getByRole('button', { name: 'Train 4 seeds of each recipe', exact: true }).waitFor();
     await page.locator('#seeds-count').fill('0');
     await page.locator('#seeds-count').press('Tab');
-    assert.match(await page.locator('.dqn-seeds .form-error').innerText(), /Seeds of each recipe/);
+    assert.match(await page.locator('.dqn-seeds .error').innerText(), /Seeds of each recipe/);
     assert.equal(await page.locator('#seeds-count').inputValue(), '0', 'the refused value stays beside its message');
   });
 });

@@ -78,7 +78,7 @@ pub fn dqn_form(props: &DqnFormProps) -> Html {
                     aria-invalid={error.is_some().to_string()}
                     aria-describedby={error.as_ref().map(|_| format!("{id}-error"))} />
                 if let Some(message) = error {
-                    <p class="form-error" id={format!("{id}-error")} role="alert">{ message }</p>
+                    <p class="error" id={format!("{id}-error")} role="alert">{ message }</p>
                 }
             </div>
         }
@@ -134,7 +134,7 @@ pub fn dqn_form(props: &DqnFormProps) -> Html {
     let small_error = |key: &str| {
         errors
             .get(key)
-            .map(|m| html! { <p class="form-error" role="alert">{ m.clone() }</p> })
+            .map(|m| html! { <p class="error" role="alert">{ m.clone() }</p> })
     };
     html! {
         <form class="dqn-form" onsubmit={Callback::from(|e: SubmitEvent| e.prevent_default())}>

@@ -164,7 +164,7 @@ pub fn dqn_lesson(props: &LessonProps) -> Html {
             }
             <DqnForm settings={s.clone()} on_change={props.on_change.clone()} />
             if let Some(message) = (*build_error).clone() {
-                <p class="form-error" role="alert">{ message }</p>
+                <p class="error" role="alert">{ message }</p>
             }
             <PlayControls label="Training" playing={training} play_label={train_label}
                 pause_label="Pause training" on_toggle={on_train}

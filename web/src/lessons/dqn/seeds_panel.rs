@@ -265,7 +265,7 @@ impl SeedsHandle {
                     <button type="button" onclick={act(2)} disabled={!busy}>{ "Cancel" }</button>
                 </div>
                 if let Some(message) = w.error.clone() {
-                    <p class="form-error" role="alert">{ message }</p>
+                    <p class="error" role="alert">{ message }</p>
                 }
                 <label class="progress-label">{ "Seeds finished" }
                     <progress max="1" value={runs.map_or(0.0, SeedRuns::progress).to_string()} />

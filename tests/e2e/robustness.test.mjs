@@ -150,8 +150,15 @@ test('a half-typed number survives the page redrawing around it', async (t) => {
     await page.getByRole('button', { name: 'Train 4 seeds of each recipe', exact: true }).waitFor();
     await page.locator('#seeds-count').fill('0');
     await page.locator('#seeds-count').press('Tab');
-    assert.match(await page.locator('.dqn-seeds .error').innerText(), /Seeds of each recipe/);
+    assert.match(await page.locator('#seeds-count-error').innerText(), /Seeds of each recipe/);
     assert.equal(await page.locator('#seeds-count').inputValue(), '0', 'the refused value stays beside its message');
+    // The field says it is refused, and which message says why.
+    assert.equal(await page.locator('#seeds-count').getAttribute('aria-invalid'), 'true');
+    assert.equal(await page.locator('#seeds-count').getAttribute('aria-describedby'), 'seeds-count-error');
+    await page.locator('#seeds-count').fill('3');
+    await page.locator('#seeds-count').press('Tab');
+    assert.equal(await page.locator('#seeds-count-error').count(), 0);
+    assert.equal(await page.locator('#seeds-count').getAttribute('aria-invalid'), null);
   });
 });
 

@@ -77,6 +77,9 @@ pub struct Seeds {
     count_typed: Draft,
     /// The learner's prediction of how many of the lesson's seeds solve.
     guess: Option<usize>,
+    /// Why the count typed last was refused, if it was.
+    count_error: Option<String>,
+    /// Why the seeds could not start, if they could not.
     error: Option<String>,
     runs: Option<Rc<RefCell<SeedRuns>>>,
     pool: Option<Pool>,
@@ -92,6 +95,7 @@ impl Default for Seeds {
             count: DEFAULT_SEEDS,
             count_typed: Draft::default(),
             guess: None,
+            count_error: None,
             error: None,
             runs: None,
             pool: None,
@@ -205,8 +209,8 @@ impl SeedsHandle {
                     .count_typed
                     .commit(&text, &PAGE_SEEDS, "Seeds of each recipe")
                 {
-                    Ok(n) => (w.count, w.error) = (n, None),
-                    Err(message) => w.error = Some(message),
+                    Ok(n) => (w.count, w.count_error) = (n, None),
+                    Err(message) => w.count_error = Some(message),
                 }
                 drop(w);
                 this.refresh.force_update();
@@ -255,7 +259,9 @@ impl SeedsHandle {
                     <label for="seeds-count">{ "Seeds of each recipe" }</label>
                     <input id="seeds-count" type="number" min="1" max={PAGE_SEEDS.max.to_string()}
                         value={w.count_typed.shown(w.count)} oninput={w.count_typed.oninput()}
-                        onchange={on_count} disabled={busy} />
+                        onchange={on_count} disabled={busy}
+                        aria-invalid={w.count_error.is_some().then_some("true")}
+                        aria-describedby={w.count_error.is_some().then_some("seeds-count-error")} />
                     <button type="button" onclick={act(0)} disabled={busy} data-shortcut="toggle"
                         aria-keyshortcuts="p">
                         { format!("Train {} of each recipe", counted(w.count, "seed")) }</button>
@@ -264,6 +270,9 @@ impl SeedsHandle {
                         { if w.phase == Phase::Paused { "Resume" } else { "Pause" } }</button>
                     <button type="button" onclick={act(2)} disabled={!busy}>{ "Cancel" }</button>
                 </div>
+                if let Some(message) = w.count_error.clone() {
+                    <p class="error" id="seeds-count-error" role="alert">{ message }</p>
+                }
                 if let Some(message) = w.error.clone() {
                     <p class="error" role="alert">{ message }</p>
                 }

@@ -158,7 +158,14 @@ test('P trains, pauses and resumes the seeds from within their panel, and the le
     await page.keyboard.press('p');
     await page.waitForFunction(() => document.querySelector('.dqn-lesson .controls [data-shortcut="toggle"]').textContent === 'Pause training');
     assert.equal(await phase(page), 'paused');
+    await page.waitForFunction(() => /Episodes: [1-9]/.test(document.querySelector('.dqn-lesson .progress-label').textContent));
     await page.keyboard.press('p');
+    await page.waitForFunction(() => document.querySelector('.dqn-lesson .controls [data-shortcut="toggle"]').textContent === 'Resume training');
+    // The panel has no Reset of its own: R there resets the lesson's run, as anywhere.
+    await page.locator('.dqn-seeds summary').first().focus();
+    await page.keyboard.press('r');
+    await page.waitForFunction(() => document.querySelector('.dqn-lesson .controls [data-shortcut="toggle"]').textContent === 'Train');
+    assert.equal(await phase(page), 'paused');
     await page.getByRole('button', { name: 'Cancel' }).click();
     assert.equal(await phase(page), 'cancelled');
   });

@@ -59,15 +59,18 @@ fn belongs_elsewhere(event: &KeyboardEvent) -> bool {
 
 /// Presses the first enabled button marked `data-shortcut="{which}"`. A panel marked
 /// `data-own-shortcuts` (the DQN seeds', with its own Train and Pause) has its buttons pressed
-/// only while the focus is inside it, and then only those; anywhere else the lesson's own.
+/// only while the focus is inside it, and then only those of the kinds it has; every other key
+/// (S, R there) and every key elsewhere presses the lesson's own.
 fn press(which: &str) -> bool {
     let Some(document) = web_sys::window().and_then(|w| w.document()) else {
         return false;
     };
-    let enabled = format!("[data-shortcut=\"{which}\"]:not([disabled])");
+    let marked = format!("[data-shortcut=\"{which}\"]");
     let panel = document
         .active_element()
-        .and_then(|a| a.closest("#lesson [data-own-shortcuts]").ok().flatten());
+        .and_then(|a| a.closest("#lesson [data-own-shortcuts]").ok().flatten())
+        .filter(|panel| panel.query_selector(&marked).ok().flatten().is_some());
+    let enabled = format!("{marked}:not([disabled])");
     let button = match panel {
         Some(panel) => panel.query_selector(&enabled),
         None => document.query_selector(&format!("#lesson {enabled}:not([data-own-shortcuts] *)")),

@@ -122,6 +122,18 @@ fn line(
     ctx.stroke();
 }
 
+/// The scales every small chart shares, both recipes' alike, so that seeds and recipes compare at
+/// a glance.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SeedScales {
+    /// The x axis: episodes 1 to this.
+    pub episodes: usize,
+    /// The y axis: steps the pole stayed up, 0 to this (an episode's limit).
+    pub max_steps: usize,
+    /// The mean survival that counts as solved, drawn as a line.
+    pub solved_at: f64,
+}
+
 /// The top of every small chart's y axis for episodes of at most `max_steps` steps: a little
 /// above the limit, so that a run at the limit is not drawn on the frame.
 fn steps_axis_top(max_steps: usize) -> f64 {
@@ -130,7 +142,12 @@ fn steps_axis_top(max_steps: usize) -> f64 {
 
 /// The key to the small multiples, once for both recipes: the scales they share and what each
 /// line is, in the lines' own colours.
-pub fn key((episodes, max_steps): (usize, usize), solved_at: f64, dark: bool) -> Html {
+pub fn key(scales: SeedScales, dark: bool) -> Html {
+    let SeedScales {
+        episodes,
+        max_steps,
+        solved_at,
+    } = scales;
     let swatch = |rgb: Rgb, what: &str| {
         let style = format!("border-color:{}", rgba(for_theme(rgb, dark), 1.0));
         html! { <span><span class="key-line" {style}></span>{ what }</span> }
@@ -147,17 +164,19 @@ pub fn key((episodes, max_steps): (usize, usize), solved_at: f64, dark: bool) ->
 }
 
 /// Every run of one recipe on `canvas`, one small chart each in rows of `columns`, laid out
-/// [`LAYOUT_WIDTH`] wide and drawn at the canvas's displayed size; `episodes` sets the x axis
-/// (the recipe's most episodes), `max_steps` the y axis (its episode limit), `solved_at` the
-/// solved line.
+/// [`LAYOUT_WIDTH`] wide, drawn at the canvas's displayed size to the shared `scales`.
 pub fn draw_seed_grid(
     canvas: &HtmlCanvasElement,
     runs: &[SeedRun],
-    (episodes, max_steps): (usize, usize),
-    solved_at: f64,
+    scales: SeedScales,
     columns: usize,
     dark: bool,
 ) {
+    let SeedScales {
+        episodes,
+        max_steps,
+        solved_at,
+    } = scales;
     let columns = columns.max(1);
     let top = steps_axis_top(max_steps);
     let st = ChartStyle::fit(canvas, dark);

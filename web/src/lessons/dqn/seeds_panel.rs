@@ -26,7 +26,9 @@ use icepole_lessons::settings::Settings;
 use web_sys::{HtmlCanvasElement, HtmlInputElement};
 use yew::prelude::*;
 
-use super::seed_charts::{LAYOUT_WIDTH, canvas_height, columns_for, draw_seed_grid, key};
+use super::seed_charts::{
+    LAYOUT_WIDTH, SeedScales, canvas_height, columns_for, draw_seed_grid, key,
+};
 use crate::draw::chart_style::ChartStyle;
 use crate::draw::plot::Plot;
 use crate::platform::clock::now_ms;
@@ -194,8 +196,7 @@ impl SeedsHandle {
         let runs = w.runs.as_ref().map(|r| r.borrow());
         let runs = runs.as_deref();
         let busy = matches!(w.phase, Phase::Running | Phase::Paused);
-        let (episodes, max_steps, solved_at) = shared_scales(s);
-        let scales = (episodes, max_steps);
+        let scales = shared_scales(s);
         let act = |which: u8| {
             let (this, s) = (self.clone(), s.clone());
             Callback::from(move |_: MouseEvent| this.act(&s, which))
@@ -280,9 +281,9 @@ impl SeedsHandle {
                     <progress max="1" value={runs.map_or(0.0, SeedRuns::progress).to_string()} />
                 </label>
                 <p class="status" id="seeds-status" role="status">{ status }</p>
-                { key(scales, solved_at, media::prefers_dark()) }
-                { grid(runs, Recipe::Lesson, s, w.started_at, (columns, scales)) }
-                { grid(runs, Recipe::Improved, s, w.started_at, (columns, scales)) }
+                { key(scales, media::prefers_dark()) }
+                { grid(runs, Recipe::Lesson, w.started_at, columns, scales) }
+                { grid(runs, Recipe::Improved, w.started_at, columns, scales) }
                 { code_panel(CodePanelProps {
                     id: "seeds-code".into(),
                     template: DQN_SEEDS.into(),
@@ -300,24 +301,24 @@ impl SeedsHandle {
 /// The scales both recipes' small multiples share, the most episodes and the longest episode
 /// limit of the two, so that the two grids compare as well as the seeds in each; and the
 /// solved line's mean (CartPole-v0's 195 in both recipes; no setting changes it).
-fn shared_scales(s: &Settings) -> (usize, usize, f64) {
+fn shared_scales(s: &Settings) -> SeedScales {
     let [lesson, improved] = [Recipe::Lesson, Recipe::Improved].map(|r| s.dqn.apply_to(r));
-    (
-        lesson.episodes.max(improved.episodes),
-        lesson.max_episode_steps.max(improved.max_episode_steps),
-        lesson.solve_mean,
-    )
+    SeedScales {
+        episodes: lesson.episodes.max(improved.episodes),
+        max_steps: lesson.max_episode_steps.max(improved.max_episode_steps),
+        solved_at: lesson.solve_mean,
+    }
 }
 
-/// One recipe's small multiples in rows of `columns`, drawn to the
-/// shared `scales`, their seeds' results in the canvas's
-/// accessible name. `started_at` tells one training of the seeds from the next.
+/// One recipe's small multiples in rows of `columns`, drawn to the shared `scales`, their seeds'
+/// results in the canvas's accessible name. `started_at` tells one training of the seeds from
+/// the next.
 fn grid(
     runs: Option<&SeedRuns>,
     recipe: Recipe,
-    s: &Settings,
     started_at: f64,
-    (columns, scales): (usize, (usize, usize)),
+    columns: usize,
+    scales: SeedScales,
 ) -> Html {
     let mine = runs.map(|r| r.of(recipe)).unwrap_or_default();
     // Fewer seeds than a row holds: one row of them, each chart wider, no empty columns.
@@ -348,13 +349,13 @@ fn grid(
     for r in &mine {
         label.push_str(&format!(" Seed {}: {}.", r.seed, r.verdict()));
     }
-    let (config, dark) = (s.dqn.apply_to(recipe), media::prefers_dark());
+    let dark = media::prefers_dark();
     let draw: DrawChart = Rc::new(move |c: &HtmlCanvasElement| {
         if mine.is_empty() {
             let st = ChartStyle::fit(c, dark);
             return Plot::empty(c, &st, name, "No seeds have run yet.");
         }
-        draw_seed_grid(c, &mine, scales, config.solve_mean, columns, dark);
+        draw_seed_grid(c, &mine, scales, columns, dark);
         Ok(())
     });
     html! {

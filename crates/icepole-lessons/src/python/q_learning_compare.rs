@@ -10,7 +10,7 @@ use super::script::{Tag, float, quoted};
 use super::seeds::Seeds;
 use crate::jobs::job::run_to_end;
 use crate::jobs::report::JobReport;
-use crate::q_learning::compare::{Comparison, MAX_SEEDS, SIDE_NAMES};
+use crate::q_learning::compare::{Comparison, SIDE_NAMES, seeds_per_side};
 use crate::q_learning::training::Training;
 use crate::settings::Settings;
 
@@ -18,7 +18,7 @@ use crate::settings::Settings;
 fn seeds(settings: &Settings, seeds: u32) -> Seeds {
     Seeds {
         first: settings.seed,
-        count: u64::from(seeds.clamp(1, MAX_SEEDS)),
+        count: seeds_per_side(seeds),
     }
 }
 

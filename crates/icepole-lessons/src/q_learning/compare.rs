@@ -18,8 +18,11 @@ pub const SEEDS_PER_SIDE: Limit = Limit {
     max: 20,
 };
 
-/// Most seeds per side ([`SEEDS_PER_SIDE`]).
-pub const MAX_SEEDS: u32 = SEEDS_PER_SIDE.max as u32;
+/// `seeds` brought within [`SEEDS_PER_SIDE`]: what the comparison runs, and its Python
+/// export prints, for a count the page has already checked.
+pub fn seeds_per_side(seeds: u32) -> u64 {
+    u64::from(seeds).clamp(SEEDS_PER_SIDE.min, SEEDS_PER_SIDE.max)
+}
 
 /// The sides' names, slippery first, as the page titles their charts.
 pub const SIDE_NAMES: [&str; 2] = ["Slippery ice", "Firm ice"];
@@ -86,14 +89,14 @@ pub struct Comparison {
 }
 
 impl Comparison {
-    /// `seeds` runs per side (clamped to 1..=[`MAX_SEEDS`]) on `map`, with the settings'
+    /// `seeds` runs per side (brought within [`SEEDS_PER_SIDE`]) on `map`, with the settings'
     /// hyperparameters, from the settings' seed on.
     pub fn new(map: &Map, settings: &Settings, seeds: u32) -> Comparison {
-        let seeds = seeds.clamp(1, MAX_SEEDS);
+        let seeds = seeds_per_side(seeds);
         let first = settings.seed;
         let runs = [true, false]
             .into_iter()
-            .flat_map(|slip| (0..u64::from(seeds)).map(move |i| (slip, first.wrapping_add(i))))
+            .flat_map(|slip| (0..seeds).map(move |i| (slip, first.wrapping_add(i))))
             .map(|(slip, seed)| CompareRun {
                 spec: QRunSpec::of(map, slip, seed, settings),
                 progress: 0.0,

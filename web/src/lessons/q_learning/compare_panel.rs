@@ -12,7 +12,7 @@ use icepole_lessons::jobs::report::{JobReport, q_learning_message};
 use icepole_lessons::jobs::request::JobRequest;
 use icepole_lessons::python::q_learning_compare;
 use icepole_lessons::python::templates::Q_LEARNING_COMPARE;
-use icepole_lessons::q_learning::compare::{Comparison, MAX_SEEDS, SEEDS_PER_SIDE, SIDE_NAMES};
+use icepole_lessons::q_learning::compare::{Comparison, SEEDS_PER_SIDE, SIDE_NAMES};
 use icepole_lessons::settings::Settings;
 use icepole_lessons::stats::mean_band;
 use web_sys::{HtmlCanvasElement, HtmlInputElement};
@@ -168,7 +168,7 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
             <h3 id="compare-title">{ "Several seeds, slippery and firm ice side by side" }</h3>
             <div class="copy-row">
                 <label for="compare-seeds">{ "Seeds per side" }</label>
-                <input id="compare-seeds" type="number" min="1" max={MAX_SEEDS.to_string()}
+                <input id="compare-seeds" type="number" min="1" max={SEEDS_PER_SIDE.max.to_string()}
                     value={seeds_typed.shown(u64::from(*seeds))} oninput={seeds_typed.oninput()}
                     onchange={on_seeds} disabled={running}
                     aria-invalid={seeds_error.is_some().then_some("true")}

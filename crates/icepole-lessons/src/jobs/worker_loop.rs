@@ -51,9 +51,11 @@ impl WorkerLoop {
             }
             Ok(ToWorker::Pause) => {
                 self.paused = true;
+                // A run already over has sent its last report: a report of it now would
+                // reach a page that has handed this worker its next run already.
                 match &mut self.job {
-                    Some(job) => reply(job.pause_report(now_ms)),
-                    None => Vec::new(),
+                    Some(job) if !job.is_finished() => reply(job.pause_report(now_ms)),
+                    _ => Vec::new(),
                 }
             }
             Ok(ToWorker::Resume) => {
@@ -148,5 +150,27 @@ mod tests {
         assert!(!w.wants_slice());
         let garbage = w.on_message(&[0xff], 0.0);
         assert!(matches!(report(&garbage[0]), JobReport::Rejected(_)));
+    }
+
+    #[test]
+    fn a_pause_after_the_last_report_is_not_answered() {
+        // The page's Pause can cross the last report of a run on its way: the worker's answer
+        // would then be about a run the page has replaced with the next one.
+        let s = crate::settings::Settings {
+            episodes: 50,
+            ..Default::default()
+        };
+        let map = icepole::env::frozen_lake::Map::four_by_four();
+        let run = crate::q_learning::remote::QRunSpec::of(&map, true, 3, &s);
+        let mut w = WorkerLoop::new();
+        let start = ToWorker::Start(JobRequest::QLearningCompare { run });
+        assert!(w.on_message(&start.to_bytes(), 0.0).is_empty());
+        let now = ticking();
+        let mut last = None;
+        while w.wants_slice() {
+            last = Some(report(&w.slice(SLICE_MS, &now).unwrap()));
+        }
+        assert!(last.is_some_and(|r| r.is_final()));
+        assert!(w.on_message(&ToWorker::Pause.to_bytes(), 100.0).is_empty());
     }
 }

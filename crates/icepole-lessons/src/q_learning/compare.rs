@@ -7,6 +7,7 @@ use icepole::env::frozen_lake::Map;
 use icepole::limits::Limit;
 
 use super::remote::{CompareReport, CompareSummary, QRunSpec};
+use crate::counted::counted;
 use crate::jobs::request::JobRequest;
 use crate::settings::Settings;
 
@@ -49,10 +50,10 @@ impl Side {
     pub fn describe(&self, name: &str) -> String {
         match self.mean_last_tenth() {
             Some(mean) => format!(
-                "{name}: {} runs, on average {mean:.1} goals in the last tenth of each run.",
-                self.last_tenth.len()
+                "{name}: {}, on average {mean:.1} goals in the last tenth of each run.",
+                counted(self.last_tenth.len() as u64, "run")
             ),
-            None => format!("{name}: not run yet."),
+            None => format!("{name}: no run has finished yet."),
         }
     }
 }
@@ -86,6 +87,8 @@ pub struct Comparison {
     handed_out: usize,
     /// The run the last report was about: several run at once, the panel follows the newest.
     latest: Option<usize>,
+    /// Whether the learner cancelled it: the runs not over by then never will be.
+    cancelled: bool,
 }
 
 impl Comparison {
@@ -107,6 +110,7 @@ impl Comparison {
             runs,
             handed_out: 0,
             latest: None,
+            cancelled: false,
         }
     }
 
@@ -127,6 +131,9 @@ impl Comparison {
     /// error.
     pub fn apply(&mut self, index: usize, report: CompareReport) -> Result<(), String> {
         let run = self.runs.get_mut(index).ok_or("there is no such run")?;
+        if self.cancelled {
+            return Ok(());
+        }
         if (report.slippery, report.seed) != (run.spec.slippery, run.spec.seed) {
             return Err("a report did not fit its run".into());
         }
@@ -141,6 +148,9 @@ impl Comparison {
     /// Ends run `index` with an error (settings the core rejects, a worker that stopped); the
     /// others go on, and the sides leave it out.
     pub fn fail(&mut self, index: usize, why: String) {
+        if self.cancelled {
+            return;
+        }
         if let Some(run) = self.runs.get_mut(index) {
             run.result = Some(Err(why));
             run.progress = 1.0;
@@ -167,9 +177,27 @@ impl Comparison {
         sum / self.runs.len().max(1) as f64
     }
 
-    /// Whether every run has finished.
+    /// Whether every run has finished, or the comparison was cancelled.
     pub fn is_finished(&self) -> bool {
-        self.runs.iter().all(|r| r.result.is_some())
+        self.cancelled || self.runs.iter().all(|r| r.result.is_some())
+    }
+
+    /// Stops the comparison for good: no run is handed out any more, reports still coming
+    /// change nothing, and the sides keep the runs that had finished.
+    pub fn cancel(&mut self) {
+        self.handed_out = self.runs.len();
+        self.cancelled = true;
+    }
+
+    /// Whether the comparison was cancelled.
+    pub fn is_cancelled(&self) -> bool {
+        self.cancelled
+    }
+
+    /// How many runs have finished (an error ends a run too), and how many there are.
+    pub fn finished_runs(&self) -> (usize, usize) {
+        let finished = self.runs.iter().filter(|r| r.result.is_some()).count();
+        (finished, self.runs.len())
     }
 
     /// The first error a run stopped with, if any did.
@@ -256,6 +284,52 @@ mod tests {
                 }
             )
             .is_err()
+        );
+    }
+
+    #[test]
+    fn a_cancelled_comparison_keeps_what_finished_and_takes_nothing_more() {
+        let s = Settings {
+            episodes: 200,
+            ..Settings::default()
+        };
+        let mut c = Comparison::new(&Map::four_by_four(), &s, 3);
+        let (first, request) = c.next_request().unwrap();
+        let (second, _) = c.next_request().unwrap();
+        for report in run_to_end(&request) {
+            let JobReport::QLearningCompare(r) = report else {
+                panic!("{report:?}");
+            };
+            c.apply(first, r).unwrap();
+        }
+        assert_eq!(c.finished_runs(), (1, 6));
+        assert!(!c.is_finished());
+        c.cancel();
+        assert!(c.is_cancelled() && c.is_finished());
+        assert!(c.next_request().is_none(), "nothing more is handed out");
+        // A report or a failure already on its way when Cancel was pressed changes nothing.
+        let late = CompareReport {
+            slippery: true,
+            seed: 1,
+            progress: 0.5,
+            done: None,
+        };
+        let before = c.clone();
+        c.apply(second, late).unwrap();
+        c.fail(second, "The worker stopped.".into());
+        assert_eq!(c, before);
+        assert_eq!(c.error(), None, "a cancelled run is no error");
+        assert_eq!(c.finished_runs(), (1, 6));
+        let [slippery, firm] = c.sides();
+        assert_eq!((slippery.averages.len(), firm.averages.len()), (1, 0));
+        assert!(
+            slippery
+                .describe("Slippery ice")
+                .starts_with("Slippery ice: 1 run, on average")
+        );
+        assert_eq!(
+            firm.describe("Firm ice"),
+            "Firm ice: no run has finished yet."
         );
     }
 }

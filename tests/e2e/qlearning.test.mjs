@@ -77,7 +77,7 @@ timingTest('training with drawing keeps 55 frames per second or more', async (t)
     const episodes = Number(await page.locator('#q-progress').getAttribute('data-episodes'));
     assert.ok(episodes > 0, 'training did not advance');
     speedTarget(t, 'Q-learning training with drawing, frame rate', fps, { target: 55, sanity: 20, unit: 'fps', higherIsBetter: true });
-    await page.getByRole('button', { name: 'Pause' }).click();
+    await page.getByRole('group', { name: 'Training' }).getByRole('button', { name: 'Pause' }).click();
   });
 });
 

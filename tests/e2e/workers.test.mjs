@@ -172,27 +172,89 @@ test('P trains, pauses and resumes the seeds from within their panel, and the le
 });
 
 test('a button with nothing enabled beside it parks the focus on its section, then has it back', async (t) => {
-  // Compare disables itself and its field while it runs; the focus must not jump to a control
-  // further down the lesson.
+  // Every widget's button that disables itself has Pause or Cancel beside it today; the focus
+  // keeper must still neither drop the focus to the body nor jump to a control further down
+  // the lesson where nothing near is enabled. A section of that kind, put into the lesson:
   await withApp(t, '?lesson=qlearning&seed=3', async ({ page }) => {
     await waitForApp(page);
-    await page.getByRole('button', { name: 'Compare 5 seeds of each', exact: true }).focus();
-    // Where the focus is at each frame, from before the key press until it is back on Compare.
     await page.evaluate(() => {
+      const section = document.createElement('section');
+      section.className = 'widget probe';
+      section.innerHTML = '<div><input aria-label="Count"><button type="button">Run it</button></div>';
+      document.querySelector('#lesson section').after(section);
+      const [field, button] = section.querySelectorAll('input, button');
+      button.onclick = () => {
+        field.disabled = button.disabled = true;
+        setTimeout(() => { field.disabled = button.disabled = false; }, 300);
+      };
+      button.focus();
+      // Where the focus is at each frame, from before the key press until it is back.
       const where = (window.focusSeen = []);
       const look = () => {
         const a = document.activeElement;
         const name = a === document.body ? 'body' : a.matches('section') ? `section.${a.className.split(' ').pop()}` : a.textContent;
         if (where.at(-1) !== name) where.push(name);
-        if (!(name === 'Compare 5 seeds of each' && where.length > 1)) requestAnimationFrame(look);
+        if (!(name === 'Run it' && where.length > 1)) requestAnimationFrame(look);
       };
       look();
     });
     await page.keyboard.press('Enter');
-    await page.waitForFunction(() => window.focusSeen.length > 1 && window.focusSeen.at(-1) === 'Compare 5 seeds of each', null, { timeout: 30_000 });
+    await page.waitForFunction(() => window.focusSeen.length > 1 && window.focusSeen.at(-1) === 'Run it', null, { timeout: 10_000 });
     const where = await page.evaluate(() => window.focusSeen);
-    assert.deepEqual(where, ['Compare 5 seeds of each', 'section.compare', 'Compare 5 seeds of each'], where.join(' > '));
-    assert.match(await page.locator('.compare').innerText(), /Firm ice: 5 runs/);
+    assert.deepEqual(where, ['Run it', 'section.probe', 'Run it'], where.join(' > '));
+  });
+});
+
+test('the Q-learning comparison pauses, resumes and cancels, keeps what finished, and leaves nothing running', async (t) => {
+  // 20 seeds a side on the 8x8 lake, 20,000 episodes each: a few seconds of work, time to
+  // pause and cancel it half-way.
+  await withApp(t, '?lesson=qlearning&seed=3&map=8x8&episodes=20000', async ({ page }) => {
+    await waitForApp(page);
+    const compare = page.locator('.compare');
+    const phase = () => compare.getAttribute('data-phase');
+    const progress = () => page.evaluate(() => Number(document.getElementById('compare-progress').value));
+    await page.getByLabel('Seeds per side').fill('20');
+    await page.getByLabel('Seeds per side').press('Tab');
+    await compare.getByRole('button', { name: 'Compare 20 seeds of each' }).focus();
+    await page.keyboard.press('Enter');
+    assert.equal(await phase(), 'running');
+    // Compare disables itself: the keyboard is handed to Pause, beside it.
+    await page.waitForFunction(() => document.activeElement?.textContent === 'Pause');
+    await page.waitForFunction(() => Number(document.getElementById('compare-progress').value) > 0.05, null, { timeout: 30_000 });
+    assert.ok(await liveWorkers(page) >= 1);
+    // P, from within the panel, pauses it.
+    await page.keyboard.press('p');
+    assert.equal(await phase(), 'paused');
+    assert.match(await page.locator('#compare-status').innerText(), /^Paused after \d+ of 40 runs/);
+    await page.waitForTimeout(400); // the answers to the pause arrive
+    const paused = await progress();
+    await page.waitForTimeout(1500);
+    assert.equal(await progress(), paused, 'nothing trains while paused');
+    await compare.getByRole('button', { name: 'Resume' }).click();
+    assert.equal(await phase(), 'running');
+    await page.waitForFunction((before) => Number(document.getElementById('compare-progress').value) > before, paused, { timeout: 30_000 });
+    // Cancel once some runs have finished, and before all have.
+    await page.waitForFunction(() => /Comparing: [1-9]\d* of 40 runs done/.test(document.getElementById('compare-status').textContent), null, { timeout: 30_000 });
+    // A pause that crossed a run's last report on its way did not make a run of it fail.
+    assert.equal(await compare.locator('.error').count(), 0, await compare.innerText());
+    await compare.getByRole('button', { name: 'Cancel' }).click();
+    assert.equal(await phase(), 'cancelled');
+    assert.equal(await liveWorkers(page), 0, 'cancel terminates every worker');
+    const status = await page.locator('#compare-status').innerText();
+    const [, finished] = status.match(/^Cancelled: (\d+) of 40 runs had finished, and the charts show those\.$/) ?? [];
+    assert.ok(Number(finished) >= 1 && Number(finished) < 40, status);
+    // The charts' captions count the runs that finished, each side its own.
+    const sides = (await compare.locator('.side-by-side').innerText()).match(/(\d+) runs?, on average/g) ?? [];
+    const shown = sides.map((x) => Number(x.match(/\d+/)[0])).reduce((a, b) => a + b, 0);
+    assert.equal(shown, Number(finished), sides.join(', '));
+    const after = await progress();
+    await page.waitForTimeout(1500);
+    assert.equal(await progress(), after, 'no progress after cancel');
+    // And it starts again from the start.
+    await compare.getByRole('button', { name: 'Compare 20 seeds of each' }).click();
+    assert.equal(await phase(), 'running');
+    await compare.getByRole('button', { name: 'Cancel' }).click();
+    assert.equal(await liveWorkers(page), 0);
   });
 });
 

@@ -1,5 +1,5 @@
 //! Controls and canvases every lesson shares: the play controls, the speed slider, the
-//! learning and lake fields, notices, navigation, the Share panel, and the chart and lake
+//! many-seed runs' controls, the learning and lake fields, notices, navigation, the Share panel, and the chart and lake
 //! canvases. A widget knows nothing of any one lesson.
 
 pub mod caption;
@@ -14,6 +14,7 @@ pub mod nav;
 pub mod notices;
 pub mod play_controls;
 pub mod prediction;
+pub mod run_controls;
 pub mod settings_bar;
 pub mod share;
 pub mod speed_field;

@@ -122,18 +122,19 @@ pub fn draw_goal_counts(
     Ok(())
 }
 
-/// The mean of several seeds' moving averages inside a mean -/+ one deviation band.
+/// The mean of several seeds' moving averages inside a mean -/+ one deviation band; with no
+/// seeds, the message `empty` in the dark or light theme.
 pub fn draw_band(
     canvas: &HtmlCanvasElement,
     caption: &str,
     (mean, low, high): (&[f64], &[f64], &[f64]),
     optimum: Option<f64>,
     episodes: usize,
-    dark: bool,
+    (dark, empty): (bool, &str),
 ) -> ChartResult {
     let st = ChartStyle::fit(canvas, dark);
     if mean.is_empty() {
-        return Plot::empty(canvas, &st, caption, "Press Compare to train the seeds.");
+        return Plot::empty(canvas, &st, caption, empty);
     }
     let mut legend = vec![
         ("mean".to_string(), AVERAGE_RGB, Mark::Line),

@@ -40,6 +40,7 @@ use crate::widgets::code_panel::{CodePanelProps, code_panel};
 use crate::widgets::draft::Draft;
 use crate::widgets::lesson_text::LessonText;
 use crate::widgets::prediction::prediction_view;
+use crate::widgets::run_controls::{CountField, RunAction, RunPhase, run_controls};
 
 /// The charts and the text are redrawn at most this often while the seeds train (ms).
 const REDRAW_MS: f64 = 250.0;
@@ -61,17 +62,6 @@ impl RunList for SeedRuns {
     }
 }
 
-/// Where the seeds' training is, as the `data-phase` attribute names it.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
-enum Phase {
-    #[default]
-    Idle,
-    Running,
-    Paused,
-    Done,
-    Cancelled,
-}
-
 /// Everything the panel keeps between renders.
 pub struct Seeds {
     count: u64,
@@ -85,7 +75,7 @@ pub struct Seeds {
     error: Option<String>,
     runs: Option<Rc<RefCell<SeedRuns>>>,
     pool: Option<Pool>,
-    phase: Phase,
+    phase: RunPhase,
     started_at: f64,
     took_ms: f64,
     redraws: Throttle,
@@ -101,7 +91,7 @@ impl Default for Seeds {
             error: None,
             runs: None,
             pool: None,
-            phase: Phase::Idle,
+            phase: RunPhase::Idle,
             started_at: 0.0,
             took_ms: 0.0,
             redraws: Throttle::new(REDRAW_MS),
@@ -138,30 +128,30 @@ pub fn use_seeds(settings: &Settings) -> SeedsHandle {
 }
 
 impl SeedsHandle {
-    /// Starts the seeds (0), pauses or resumes them (1), or cancels them (2).
-    fn act(&self, s: &Settings, which: u8) {
+    /// Starts, pauses or resumes, or cancels the seeds.
+    fn act(&self, s: &Settings, action: RunAction) {
         let mut w = self.seeds.borrow_mut();
-        match (which, w.phase) {
-            (0, _) => match SeedRuns::new(s.seed, w.count, &s.dqn) {
+        match (action, w.phase) {
+            (RunAction::Start, _) => match SeedRuns::new(s.seed, w.count, &s.dqn) {
                 Err(why) => w.error = Some(format!("Cannot train these seeds: {why}.")),
                 Ok(runs) => {
                     let runs = Rc::new(RefCell::new(runs));
                     let backend = backend::choose(s.workers);
                     let pool = Pool::start(&backend, dqn_message, runs.clone(), self.on_change());
                     (w.error, w.runs, w.pool) = (None, Some(runs), Some(pool));
-                    (w.phase, w.started_at) = (Phase::Running, now_ms());
+                    (w.phase, w.started_at) = (RunPhase::Running, now_ms());
                 }
             },
-            (1, Phase::Running) => {
+            (RunAction::PauseOrResume, RunPhase::Running) => {
                 w.pool.iter().for_each(Pool::pause);
-                w.phase = Phase::Paused;
+                w.phase = RunPhase::Paused;
             }
-            (1, Phase::Paused) => {
+            (RunAction::PauseOrResume, RunPhase::Paused) => {
                 w.pool.iter().for_each(Pool::resume);
-                w.phase = Phase::Running;
+                w.phase = RunPhase::Running;
             }
-            (2, _) => {
-                (w.pool, w.phase) = (None, Phase::Cancelled);
+            (RunAction::Cancel, _) => {
+                (w.pool, w.phase) = (None, RunPhase::Cancelled);
                 w.runs.iter().for_each(|r| r.borrow_mut().cancel());
             }
             _ => {}
@@ -181,8 +171,8 @@ impl SeedsHandle {
             if !w.redraws.take(now, finished) {
                 return;
             }
-            if finished && w.phase != Phase::Done {
-                (w.phase, w.took_ms, w.pool) = (Phase::Done, now - w.started_at, None);
+            if finished && w.phase != RunPhase::Done {
+                (w.phase, w.took_ms, w.pool) = (RunPhase::Done, now - w.started_at, None);
             }
             drop(w);
             this.refresh.force_update();
@@ -195,11 +185,11 @@ impl SeedsHandle {
         let w = self.seeds.borrow();
         let runs = w.runs.as_ref().map(|r| r.borrow());
         let runs = runs.as_deref();
-        let busy = matches!(w.phase, Phase::Running | Phase::Paused);
+        let busy = w.phase.busy();
         let scales = shared_scales(s);
-        let act = |which: u8| {
+        let act = |action: RunAction| {
             let (this, s) = (self.clone(), s.clone());
-            Callback::from(move |_: MouseEvent| this.act(&s, which))
+            Callback::from(move |_: MouseEvent| this.act(&s, action))
         };
         let on_count = {
             let this = self.clone();
@@ -226,7 +216,7 @@ impl SeedsHandle {
         };
         let on_predict = {
             let (this, s) = (self.clone(), s.clone());
-            Callback::from(move |()| this.act(&s, 0))
+            Callback::from(move |()| this.act(&s, RunAction::Start))
         };
         let lesson_config = s.dqn.apply_to(Recipe::Lesson);
         let question = seeds_prediction::question(
@@ -238,17 +228,16 @@ impl SeedsHandle {
         );
         let outcome = runs.and_then(seeds_prediction::outcome).map(Ok);
         let status = match w.phase {
-            Phase::Idle => String::new(),
-            Phase::Running => "Training the seeds. ".into(),
-            Phase::Paused => "Paused: press Resume to go on. ".into(),
-            Phase::Done => format!("Every seed has finished, in {:.1} s. ", w.took_ms / 1000.0),
-            Phase::Cancelled => "Cancelled: no seed trains any more. ".into(),
+            RunPhase::Idle => String::new(),
+            RunPhase::Running => "Training the seeds. ".into(),
+            RunPhase::Paused => "Paused: press Resume to go on. ".into(),
+            RunPhase::Done => format!("Every seed has finished, in {:.1} s. ", w.took_ms / 1000.0),
+            RunPhase::Cancelled => "Cancelled: no seed trains any more. ".into(),
         } + &runs.map(SeedRuns::tally_sentence).unwrap_or_default();
-        let phase_id = ["idle", "running", "paused", "done", "cancelled"][w.phase as usize];
         let (active, live) = runs.map_or((None, Vec::new()), dqn_seeds::lit);
         html! {
             // data-own-shortcuts: P presses this panel's Train and Pause while the focus is in it.
-            <section class="widget dqn-seeds" aria-labelledby="seeds-title" data-phase={phase_id}
+            <section class="widget dqn-seeds" aria-labelledby="seeds-title" data-phase={w.phase.id()}
                 data-own-shortcuts=""
                 data-results={runs.map(results_attribute).unwrap_or_default()}>
                 <h3 id="seeds-title">{ "Many seeds of each recipe" }</h3>
@@ -256,24 +245,20 @@ impl SeedsHandle {
                     <LessonText part="dqn/seeds" />
                 }
                 { prediction_view(&question, w.guess, outcome.as_ref(), &on_guess, &on_predict, busy) }
-                <div class="copy-row">
-                    <label for="seeds-count">{ "Seeds of each recipe" }</label>
-                    <input id="seeds-count" type="number" min="1" max={PAGE_SEEDS.max.to_string()}
-                        value={w.count_typed.shown(w.count)} oninput={w.count_typed.oninput()}
-                        onchange={on_count} disabled={busy}
-                        aria-invalid={w.count_error.is_some().then_some("true")}
-                        aria-describedby={w.count_error.is_some().then_some("seeds-count-error")} />
-                    <button type="button" onclick={act(0)} disabled={busy} data-shortcut="toggle"
-                        aria-keyshortcuts="p">
-                        { format!("Train {} of each recipe", counted(w.count, "seed")) }</button>
-                    <button type="button" onclick={act(1)} disabled={!busy} data-shortcut="toggle"
-                        aria-keyshortcuts="p">
-                        { if w.phase == Phase::Paused { "Resume" } else { "Pause" } }</button>
-                    <button type="button" onclick={act(2)} disabled={!busy}>{ "Cancel" }</button>
-                </div>
-                if let Some(message) = w.count_error.clone() {
-                    <p class="error" id="seeds-count-error" role="alert">{ message }</p>
-                }
+                { run_controls(
+                    CountField {
+                        id: "seeds-count",
+                        label: "Seeds of each recipe",
+                        typed: &w.count_typed,
+                        value: w.count,
+                        max: PAGE_SEEDS.max,
+                        error: w.count_error.as_deref(),
+                        onchange: on_count,
+                    },
+                    format!("Train {} of each recipe", counted(w.count, "seed")),
+                    w.phase,
+                    act,
+                ) }
                 if let Some(message) = w.error.clone() {
                     <p class="error" role="alert">{ message }</p>
                 }

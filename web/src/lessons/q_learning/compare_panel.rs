@@ -1,8 +1,9 @@
 //! Several seeds at once, slippery and firm ice side by side: the model's [`Comparison`] hands
 //! its runs to a pool of workers (or, where there are none, to the main thread between
 //! frames), with a progress bar, then each side's mean moving average is drawn inside its
-//! one-deviation band. New settings or leaving the lesson cancel a comparison under way. Its
-//! code panel lights the run the newest report was about, then the sides' means.
+//! one-deviation band. Pause, resume and cancel at any moment (a cancelled comparison draws
+//! the runs that had finished); new settings or leaving the lesson cancel it too. Its code
+//! panel lights the run the newest report was about, then the sides' means.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -19,12 +20,14 @@ use web_sys::{HtmlCanvasElement, HtmlInputElement};
 use yew::prelude::*;
 
 use crate::draw::charts::q_learning::draw_band;
+use crate::platform::clock::now_ms;
 use crate::platform::media;
 use crate::platform::workers::backend;
 use crate::platform::workers::pool::{Pool, RunList};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
 use crate::widgets::code_panel::{CodePanelProps, code_panel};
 use crate::widgets::draft::use_draft;
+use crate::widgets::run_controls::{CountField, RunAction, RunPhase, run_controls};
 
 impl RunList for Comparison {
     fn next_request(&mut self) -> Option<(usize, JobRequest)> {
@@ -50,12 +53,15 @@ pub struct CompareRunsProps {
     pub settings: Settings,
 }
 
-/// What the panel keeps between renders: the comparison, its pool while it runs.
+/// What the panel keeps between renders: the comparison, its pool while it runs, where it is.
 #[derive(Default)]
 struct Work {
     job: Option<Rc<RefCell<Comparison>>>,
     pool: Option<Pool>,
     version: u64,
+    phase: RunPhase,
+    started_at: f64,
+    took_ms: f64,
 }
 
 /// The comparison panel.
@@ -91,24 +97,25 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
             }
         })
     };
-    let on_run = {
+    let on_start = {
         let (s, seeds, work, refresh) = (
             props.settings.clone(),
             *seeds,
             work.clone(),
             refresh.clone(),
         );
-        Callback::from(move |_: MouseEvent| {
+        move || {
             let (map, _) = s.map.build_or_default(s.seed);
             let job = Rc::new(RefCell::new(Comparison::new(&map, &s, seeds)));
             let on_change: Rc<dyn Fn()> = {
                 let (work, refresh) = (work.clone(), refresh.clone());
                 Rc::new(move || {
                     let mut w = work.borrow_mut();
-                    if w.job.as_ref().is_some_and(|j| j.borrow().is_finished()) {
+                    let finished = w.job.as_ref().is_some_and(|j| j.borrow().is_finished());
+                    if finished && w.phase.busy() {
                         // Every worker has ended its last run: release the pool.
-                        w.pool = None;
-                        w.version += 1;
+                        (w.pool, w.phase) = (None, RunPhase::Done);
+                        (w.took_ms, w.version) = (now_ms() - w.started_at, w.version + 1);
                     }
                     drop(w);
                     refresh.force_update();
@@ -122,14 +129,43 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
             );
             let mut w = work.borrow_mut();
             (w.job, w.pool) = (Some(job), Some(pool));
-            drop(w);
+            (w.phase, w.started_at) = (RunPhase::Running, now_ms());
+            // The empty charts say that the runs are training.
+            w.version += 1;
+        }
+    };
+    let act = |action: RunAction| {
+        let (work, refresh, on_start) = (work.clone(), refresh.clone(), on_start.clone());
+        Callback::from(move |_: MouseEvent| {
+            let phase = work.borrow().phase;
+            match (action, phase) {
+                (RunAction::Start, _) => on_start(),
+                (RunAction::PauseOrResume, RunPhase::Running | RunPhase::Paused) => {
+                    let mut w = work.borrow_mut();
+                    let pausing = w.phase == RunPhase::Running;
+                    if let Some(pool) = &w.pool {
+                        if pausing { pool.pause() } else { pool.resume() }
+                    }
+                    w.phase = if pausing {
+                        RunPhase::Paused
+                    } else {
+                        RunPhase::Running
+                    };
+                }
+                (RunAction::Cancel, _) => {
+                    let mut w = work.borrow_mut();
+                    // Dropping the pool terminates its workers at once.
+                    (w.pool, w.phase, w.version) = (None, RunPhase::Cancelled, w.version + 1);
+                    w.job.iter().for_each(|j| j.borrow_mut().cancel());
+                }
+                _ => {}
+            }
             refresh.force_update();
         })
     };
 
     let w = work.borrow();
     let job = w.job.as_ref().map(|j| j.borrow());
-    let running = w.pool.is_some();
     let progress = job.as_ref().map_or(0.0, |j| j.progress());
     let error = job.as_ref().and_then(|j| j.error().map(str::to_string));
     let result = job
@@ -140,9 +176,26 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
     let (active, live) = job.as_ref().map_or((None, Vec::new()), |j| {
         q_learning_compare::lit(j, props.settings.episodes)
     });
+    let (finished, runs) = job.as_ref().map_or((0, 0), |j| j.finished_runs());
+    let status = match w.phase {
+        RunPhase::Idle => String::new(),
+        RunPhase::Running => format!("Comparing: {finished} of {runs} runs done."),
+        RunPhase::Paused => {
+            format!("Paused after {finished} of {runs} runs: press Resume to go on.")
+        }
+        RunPhase::Done => format!("Every run has finished, in {:.1} s.", w.took_ms / 1000.0),
+        RunPhase::Cancelled => {
+            format!("Cancelled: {finished} of {runs} runs had finished, and the charts show those.")
+        }
+    };
     let dark = media::prefers_dark();
     let episodes = props.settings.episodes as usize;
     let (map, _) = props.settings.map.build_or_default(props.settings.seed);
+    let empty = match w.phase {
+        RunPhase::Idle | RunPhase::Done => "Press Compare to train the seeds.",
+        RunPhase::Running | RunPhase::Paused => "The mean is drawn once every run has finished.",
+        RunPhase::Cancelled => "None of this side's runs finished before Cancel.",
+    };
     let chart = |index: usize| {
         let title = SIDE_NAMES[index];
         let side = result[index].clone();
@@ -153,7 +206,14 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
         let label = side.describe(title);
         let draw: DrawChart = Rc::new(move |c: &HtmlCanvasElement| {
             let (m, lo, hi) = mean_band(&side.averages);
-            draw_band(c, &caption, (&m, &lo, &hi), side.optimum, episodes, dark)
+            draw_band(
+                c,
+                &caption,
+                (&m, &lo, &hi),
+                side.optimum,
+                episodes,
+                (dark, empty),
+            )
         });
         html! {
             <figure>
@@ -164,23 +224,27 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
         }
     };
     html! {
-        <section class="widget compare" aria-labelledby="compare-title">
+        // data-own-shortcuts: P presses this panel's Compare and Pause while the focus is in it.
+        <section class="widget compare" aria-labelledby="compare-title" data-phase={w.phase.id()}
+            data-own-shortcuts="">
             <h3 id="compare-title">{ "Several seeds, slippery and firm ice side by side" }</h3>
-            <div class="copy-row">
-                <label for="compare-seeds">{ "Seeds per side" }</label>
-                <input id="compare-seeds" type="number" min="1" max={SEEDS_PER_SIDE.max.to_string()}
-                    value={seeds_typed.shown(u64::from(*seeds))} oninput={seeds_typed.oninput()}
-                    onchange={on_seeds} disabled={running}
-                    aria-invalid={seeds_error.is_some().then_some("true")}
-                    aria-describedby={seeds_error.is_some().then_some("compare-seeds-error")} />
-                <button type="button" onclick={on_run} disabled={running}>
-                    { format!("Compare {} of each", counted(u64::from(*seeds), "seed")) }</button>
-            </div>
-            if let Some(message) = (*seeds_error).clone() {
-                <p class="error" id="compare-seeds-error" role="alert">{ message }</p>
-            }
+            { run_controls(
+                CountField {
+                    id: "compare-seeds",
+                    label: "Seeds per side",
+                    typed: &seeds_typed,
+                    value: u64::from(*seeds),
+                    max: SEEDS_PER_SIDE.max,
+                    error: seeds_error.as_deref(),
+                    onchange: on_seeds,
+                },
+                format!("Compare {} of each", counted(u64::from(*seeds), "seed")),
+                w.phase,
+                act,
+            ) }
             <label for="compare-progress" class="progress-label">{ "Comparison progress" }</label>
             <progress id="compare-progress" max="1" value={progress.to_string()} />
+            <p class="status" id="compare-status" role="status">{ status }</p>
             if let Some(e) = error {
                 <p class="error" role="alert">{ format!("A run could not finish: {e}") }</p>
             }

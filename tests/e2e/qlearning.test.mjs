@@ -181,6 +181,29 @@ test('several seeds, slippery and firm ice side by side', async (t) => {
   });
 });
 
+timingTest('the comparison\'s charts fill in as its runs land, at 55 frames per second or more', async (t) => {
+  // 20 seeds a side of 20,000 episodes on the 8x8 lake: each finished run redraws both bands.
+  await withApp(t, '?lesson=qlearning&seed=3&map=8x8&episodes=20000', async ({ page }) => {
+    await waitForApp(page);
+    await page.getByLabel('Seeds per side').fill('20');
+    await page.getByLabel('Seeds per side').press('Tab');
+    await page.locator('.compare').getByRole('button', { name: 'Compare 20 seeds of each' }).click();
+    const run = await page.evaluate(() => new Promise((resolve) => {
+      const stamps = [];
+      const tick = (now) => {
+        stamps.push(now);
+        if (document.querySelector('.compare').dataset.phase === 'running') return requestAnimationFrame(tick);
+        const gaps = stamps.slice(1).map((s, i) => s - stamps[i]);
+        resolve({ fps: gaps.length / ((now - stamps[0]) / 1000), worst: Math.max(...gaps), seconds: (now - stamps[0]) / 1000 });
+      };
+      requestAnimationFrame(tick);
+    }));
+    t.diagnostic(`comparison: ${run.seconds.toFixed(1)} s at ${run.fps.toFixed(1)} fps, worst frame gap ${run.worst.toFixed(0)} ms`);
+    assert.match(await page.locator('.compare .side-by-side').innerText(), /Firm ice: 20 runs/);
+    speedTarget(t, 'the Q-learning comparison with its live charts, frame rate', run.fps, { target: 55, sanity: 20, unit: 'fps', higherIsBetter: true });
+  });
+});
+
 /** The canvas's bitmap size and its displayed (CSS content) size times the pixel ratio. */
 const canvasSizes = (page, id) => page.evaluate((id) => {
   const c = document.getElementById(id);

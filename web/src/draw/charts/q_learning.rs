@@ -155,14 +155,23 @@ pub fn draw_band(
             legend,
         },
     )?;
-    let x = |i: usize| (i + WINDOW - 1) as f64;
-    let upper: Vec<(f64, f64)> = high.iter().enumerate().map(|(i, &v)| (x(i), v)).collect();
-    let lower: Vec<(f64, f64)> = low.iter().enumerate().map(|(i, &v)| (x(i), v)).collect();
-    plot.band(&upper, &lower, AVERAGE_RGB)?;
+    // Thinned evenly, as the return chart is: the charts redraw as each run lands, and 100,000
+    // episodes' points would cost a frame each time.
+    let stride = mean.len().div_ceil(MAX_POINTS).max(1);
+    let points = |series: &[f64]| -> Vec<(f64, f64)> {
+        let x = |i: usize| (i + WINDOW - 1) as f64;
+        series
+            .iter()
+            .enumerate()
+            .step_by(stride)
+            .map(|(i, &v)| (x(i), v))
+            .collect()
+    };
+    plot.band(&points(high), &points(low), AVERAGE_RGB)?;
     if let Some(best) = optimum {
         plot.hline(best, OPTIMUM_RGB, 2.0)?;
     }
-    let line: Vec<(f64, f64)> = mean.iter().enumerate().map(|(i, &v)| (x(i), v)).collect();
+    let line = points(mean);
     plot.line(&line, AVERAGE_RGB, 2.0)?;
     Ok(())
 }

@@ -1,9 +1,10 @@
 //! Several seeds at once, slippery and firm ice side by side: the model's [`Comparison`] hands
 //! its runs to a pool of workers (or, where there are none, to the main thread between
-//! frames), with a progress bar, then each side's mean moving average is drawn inside its
-//! one-deviation band. Pause, resume and cancel at any moment (a cancelled comparison draws
-//! the runs that had finished); new settings or leaving the lesson cancel it too. Its code
-//! panel lights the run the newest report was about, then the sides' means.
+//! frames), with a progress bar, and each side's mean moving average is drawn inside its
+//! one-deviation band, over the runs finished so far, as they land. Pause, resume and cancel
+//! at any moment (a cancelled comparison keeps the runs that had finished); new settings or
+//! leaving the lesson cancel it too. Its code panel lights the run the newest report was
+//! about, then the sides' means.
 
 use std::cell::RefCell;
 use std::rc::Rc;
@@ -13,7 +14,7 @@ use icepole_lessons::jobs::report::{JobReport, q_learning_message};
 use icepole_lessons::jobs::request::JobRequest;
 use icepole_lessons::python::q_learning_compare;
 use icepole_lessons::python::templates::Q_LEARNING_COMPARE;
-use icepole_lessons::q_learning::compare::{Comparison, SEEDS_PER_SIDE, SIDE_NAMES};
+use icepole_lessons::q_learning::compare::{Comparison, SEEDS_PER_SIDE, SIDE_NAMES, Side};
 use icepole_lessons::settings::Settings;
 use icepole_lessons::stats::mean_band;
 use web_sys::{HtmlCanvasElement, HtmlInputElement};
@@ -62,6 +63,10 @@ struct Work {
     phase: RunPhase,
     started_at: f64,
     took_ms: f64,
+    /// Both sides' finished runs, and how many runs had finished when they were taken: taken
+    /// again only when another run finishes, not at every report.
+    sides: Rc<[Side; 2]>,
+    sides_of: Option<usize>,
 }
 
 /// The comparison panel.
@@ -164,15 +169,24 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
         })
     };
 
+    // The charts fill in as the runs land: each finished run redraws them once.
+    {
+        let mut w = work.borrow_mut();
+        let finished = w.job.as_ref().map(|j| j.borrow().finished_runs().0);
+        if finished.is_some() && w.sides_of != finished {
+            let sides = w
+                .job
+                .as_ref()
+                .map(|j| j.borrow().sides())
+                .unwrap_or_default();
+            (w.sides, w.sides_of, w.version) = (Rc::new(sides), finished, w.version + 1);
+        }
+    }
     let w = work.borrow();
     let job = w.job.as_ref().map(|j| j.borrow());
     let progress = job.as_ref().map_or(0.0, |j| j.progress());
     let error = job.as_ref().and_then(|j| j.error().map(str::to_string));
-    let result = job
-        .as_ref()
-        .filter(|j| j.is_finished())
-        .map(|j| j.sides())
-        .unwrap_or_default();
+    let result = w.sides.clone();
     let (active, live) = job.as_ref().map_or((None, Vec::new()), |j| {
         q_learning_compare::lit(j, props.settings.episodes)
     });
@@ -193,18 +207,19 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
     let (map, _) = props.settings.map.build_or_default(props.settings.seed);
     let empty = match w.phase {
         RunPhase::Idle | RunPhase::Done => "Press Compare to train the seeds.",
-        RunPhase::Running | RunPhase::Paused => "The mean is drawn once every run has finished.",
+        RunPhase::Running | RunPhase::Paused => "No run of this side has finished yet.",
         RunPhase::Cancelled => "None of this side's runs finished before Cancel.",
     };
     let chart = |index: usize| {
         let title = SIDE_NAMES[index];
-        let side = result[index].clone();
-        let caption = match side.averages.len() {
+        let caption = match result[index].averages.len() {
             0 => title.to_string(),
             n => format!("{title}: mean of {}", counted(n as u64, "seed")),
         };
-        let label = side.describe(title);
+        let label = result[index].describe(title);
+        let sides = result.clone();
         let draw: DrawChart = Rc::new(move |c: &HtmlCanvasElement| {
+            let side = &sides[index];
             let (m, lo, hi) = mean_band(&side.averages);
             draw_band(
                 c,

@@ -2,7 +2,7 @@
 //! and value iteration's optimum; the 10-bucket goal counts as bars; and, over several seeds,
 //! the mean moving average inside a one-deviation band.
 
-use icepole_lessons::stats::{WINDOW, moving_average};
+use icepole_lessons::stats::{WINDOW, mean_band, moving_average};
 use web_sys::HtmlCanvasElement;
 
 use crate::draw::chart_style::{ChartResult, ChartStyle, Rgb};
@@ -122,20 +122,29 @@ pub fn draw_goal_counts(
     Ok(())
 }
 
-/// The mean of several seeds' moving averages inside a mean -/+ one deviation band; with no
-/// seeds, the message `empty` in the dark or light theme.
+/// The mean of several seeds' moving averages (`averages`) inside a mean -/+ one deviation
+/// band; with no seeds, the message `empty` in the dark or light theme.
 pub fn draw_band(
     canvas: &HtmlCanvasElement,
     caption: &str,
-    (mean, low, high): (&[f64], &[f64], &[f64]),
+    averages: &[Vec<f64>],
     optimum: Option<f64>,
     episodes: usize,
     (dark, empty): (bool, &str),
 ) -> ChartResult {
     let st = ChartStyle::fit(canvas, dark);
-    if mean.is_empty() {
+    let len = averages.iter().map(Vec::len).min().unwrap_or(0);
+    if len == 0 {
         return Plot::empty(canvas, &st, caption, empty);
     }
+    // Thinned evenly before the band is worked out, as the return chart is: the charts redraw
+    // as each run lands, and 100,000 episodes' points would cost a frame each time.
+    let stride = len.div_ceil(MAX_POINTS).max(1);
+    let thinned: Vec<Vec<f64>> = averages
+        .iter()
+        .map(|a| a[..len].iter().step_by(stride).copied().collect())
+        .collect();
+    let (mean, low, high) = mean_band(&thinned);
     let mut legend = vec![
         ("mean".to_string(), AVERAGE_RGB, Mark::Line),
         ("± one deviation".to_string(), AVERAGE_RGB, Mark::Area),
@@ -155,23 +164,15 @@ pub fn draw_band(
             legend,
         },
     )?;
-    // Thinned evenly, as the return chart is: the charts redraw as each run lands, and 100,000
-    // episodes' points would cost a frame each time.
-    let stride = mean.len().div_ceil(MAX_POINTS).max(1);
     let points = |series: &[f64]| -> Vec<(f64, f64)> {
-        let x = |i: usize| (i + WINDOW - 1) as f64;
-        series
-            .iter()
-            .enumerate()
-            .step_by(stride)
-            .map(|(i, &v)| (x(i), v))
-            .collect()
+        let x = |i: usize| (i * stride + WINDOW - 1) as f64;
+        series.iter().enumerate().map(|(i, &v)| (x(i), v)).collect()
     };
-    plot.band(&points(high), &points(low), AVERAGE_RGB)?;
+    plot.band(&points(&high), &points(&low), AVERAGE_RGB)?;
     if let Some(best) = optimum {
         plot.hline(best, OPTIMUM_RGB, 2.0)?;
     }
-    let line = points(mean);
+    let line = points(&mean);
     plot.line(&line, AVERAGE_RGB, 2.0)?;
     Ok(())
 }

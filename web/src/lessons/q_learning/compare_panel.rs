@@ -16,7 +16,6 @@ use icepole_lessons::python::q_learning_compare;
 use icepole_lessons::python::templates::Q_LEARNING_COMPARE;
 use icepole_lessons::q_learning::compare::{Comparison, SEEDS_PER_SIDE, SIDE_NAMES, Side};
 use icepole_lessons::settings::Settings;
-use icepole_lessons::stats::mean_band;
 use web_sys::{HtmlCanvasElement, HtmlInputElement};
 use yew::prelude::*;
 
@@ -220,11 +219,10 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
         let sides = result.clone();
         let draw: DrawChart = Rc::new(move |c: &HtmlCanvasElement| {
             let side = &sides[index];
-            let (m, lo, hi) = mean_band(&side.averages);
             draw_band(
                 c,
                 &caption,
-                (&m, &lo, &hi),
+                &side.averages,
                 side.optimum,
                 episodes,
                 (dark, empty),

@@ -77,7 +77,10 @@ test('presenter mode enlarges the text; print shows the text and charts without 
     await page.getByRole('button', { name: 'Presenter mode' }).click();
     await page.emulateMedia({ media: 'print' });
     assert.equal(await page.locator('.lesson-nav').isVisible(), false);
-    assert.equal(await page.locator('[data-shortcut="toggle"]').isVisible(), false);
+    // Every play or pause control: the lesson's own, and the comparison's Compare and Pause.
+    const toggles = await page.locator('[data-shortcut="toggle"]').all();
+    assert.ok(toggles.length >= 2);
+    for (const toggle of toggles) assert.equal(await toggle.isVisible(), false);
     assert.ok(await page.locator('#returns-chart').isVisible());
     await page.waitForSelector('.lesson-text p');
     assert.ok(await page.locator('.lesson-text p').first().isVisible());

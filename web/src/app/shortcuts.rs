@@ -58,9 +58,10 @@ fn belongs_elsewhere(event: &KeyboardEvent) -> bool {
 }
 
 /// Presses the first enabled button marked `data-shortcut="{which}"`. A panel marked
-/// `data-own-shortcuts` (the DQN seeds', with its own Train and Pause) has its buttons pressed
-/// only while the focus is inside it, and then only those of the kinds it has; every other key
-/// (S, R there) and every key elsewhere presses the lesson's own.
+/// `data-own-shortcuts` (the DQN seeds' and the Q-learning comparison's, each with its own
+/// start and Pause) has its buttons pressed only while the focus is inside it, and then only
+/// those of the kinds it has; every other key (S, R there) and every key elsewhere presses the
+/// lesson's own.
 fn press(which: &str) -> bool {
     let Some(document) = web_sys::window().and_then(|w| w.document()) else {
         return false;

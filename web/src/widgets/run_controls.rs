@@ -7,6 +7,7 @@
 use yew::prelude::*;
 
 use super::draft::Draft;
+use crate::platform::workers::pool::Pool;
 
 /// Where a widget's runs are, as its `data-phase` attribute names them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -33,6 +34,22 @@ impl RunPhase {
     /// Whether runs are under way (training or paused): the count and Start wait.
     pub fn busy(self) -> bool {
         matches!(self, RunPhase::Running | RunPhase::Paused)
+    }
+}
+
+/// Pause pressed in `phase`: a pool training is paused, a paused one resumed; returns the
+/// phase that leaves. Anything else (idle, done, cancelled) stays as it is.
+pub fn pause_or_resume(phase: RunPhase, pool: Option<&Pool>) -> RunPhase {
+    match phase {
+        RunPhase::Running => {
+            pool.iter().for_each(|p| p.pause());
+            RunPhase::Paused
+        }
+        RunPhase::Paused => {
+            pool.iter().for_each(|p| p.resume());
+            RunPhase::Running
+        }
+        other => other,
     }
 }
 

@@ -229,6 +229,16 @@ mod tests {
     use crate::jobs::job::run_to_end;
     use crate::jobs::report::JobReport;
 
+    /// Runs `request` to its end as a worker would, handing every report to run `index`.
+    fn run_in_full(c: &mut Comparison, index: usize, request: &JobRequest) {
+        for report in run_to_end(request) {
+            let JobReport::QLearningCompare(r) = report else {
+                panic!("{report:?}");
+            };
+            c.apply(index, r).unwrap();
+        }
+    }
+
     #[test]
     fn both_sides_run_every_seed_and_firm_ice_is_learnt_better() {
         let s = Settings {
@@ -242,12 +252,7 @@ mod tests {
         // Finishing out of order changes nothing: the sides are in seed order.
         requests.reverse();
         for (index, request) in requests {
-            for report in run_to_end(&request) {
-                let JobReport::QLearningCompare(r) = report else {
-                    panic!("{report:?}");
-                };
-                c.apply(index, r).unwrap();
-            }
+            run_in_full(&mut c, index, &request);
         }
         assert!(c.is_finished());
         assert_eq!(c.progress(), 1.0);
@@ -296,12 +301,7 @@ mod tests {
         let mut c = Comparison::new(&Map::four_by_four(), &s, 3);
         let (first, request) = c.next_request().unwrap();
         let (second, _) = c.next_request().unwrap();
-        for report in run_to_end(&request) {
-            let JobReport::QLearningCompare(r) = report else {
-                panic!("{report:?}");
-            };
-            c.apply(first, r).unwrap();
-        }
+        run_in_full(&mut c, first, &request);
         assert_eq!(c.finished_runs(), (1, 6));
         assert!(!c.is_finished());
         c.cancel();

@@ -130,7 +130,8 @@ pub fn draw_band(
     averages: &[Vec<f64>],
     optimum: Option<f64>,
     episodes: usize,
-    (dark, empty): (bool, &str),
+    dark: bool,
+    empty: &str,
 ) -> ChartResult {
     let st = ChartStyle::fit(canvas, dark);
     let len = averages.iter().map(Vec::len).min().unwrap_or(0);

@@ -40,7 +40,9 @@ use crate::widgets::code_panel::{CodePanelProps, code_panel};
 use crate::widgets::draft::Draft;
 use crate::widgets::lesson_text::LessonText;
 use crate::widgets::prediction::prediction_view;
-use crate::widgets::run_controls::{CountField, RunAction, RunPhase, run_controls};
+use crate::widgets::run_controls::{
+    CountField, RunAction, RunPhase, pause_or_resume, run_controls,
+};
 
 /// The charts and the text are redrawn at most this often while the seeds train (ms).
 const REDRAW_MS: f64 = 250.0;
@@ -131,8 +133,8 @@ impl SeedsHandle {
     /// Starts, pauses or resumes, or cancels the seeds.
     fn act(&self, s: &Settings, action: RunAction) {
         let mut w = self.seeds.borrow_mut();
-        match (action, w.phase) {
-            (RunAction::Start, _) => match SeedRuns::new(s.seed, w.count, &s.dqn) {
+        match action {
+            RunAction::Start => match SeedRuns::new(s.seed, w.count, &s.dqn) {
                 Err(why) => w.error = Some(format!("Cannot train these seeds: {why}.")),
                 Ok(runs) => {
                     let runs = Rc::new(RefCell::new(runs));
@@ -142,19 +144,11 @@ impl SeedsHandle {
                     (w.phase, w.started_at) = (RunPhase::Running, now_ms());
                 }
             },
-            (RunAction::PauseOrResume, RunPhase::Running) => {
-                w.pool.iter().for_each(Pool::pause);
-                w.phase = RunPhase::Paused;
-            }
-            (RunAction::PauseOrResume, RunPhase::Paused) => {
-                w.pool.iter().for_each(Pool::resume);
-                w.phase = RunPhase::Running;
-            }
-            (RunAction::Cancel, _) => {
+            RunAction::PauseOrResume => w.phase = pause_or_resume(w.phase, w.pool.as_ref()),
+            RunAction::Cancel => {
                 (w.pool, w.phase) = (None, RunPhase::Cancelled);
                 w.runs.iter().for_each(|r| r.borrow_mut().cancel());
             }
-            _ => {}
         }
         drop(w);
         self.refresh.force_update();

@@ -27,7 +27,9 @@ use crate::platform::workers::pool::{Pool, RunList};
 use crate::widgets::chart_canvas::{ChartCanvas, DrawChart};
 use crate::widgets::code_panel::{CodePanelProps, code_panel};
 use crate::widgets::draft::use_draft;
-use crate::widgets::run_controls::{CountField, RunAction, RunPhase, run_controls};
+use crate::widgets::run_controls::{
+    CountField, RunAction, RunPhase, pause_or_resume, run_controls,
+};
 
 impl RunList for Comparison {
     fn next_request(&mut self) -> Option<(usize, JobRequest)> {
@@ -65,7 +67,7 @@ struct Work {
     /// Both sides' finished runs, and how many runs had finished when they were taken: taken
     /// again only when another run finishes, not at every report.
     sides: Rc<[Side; 2]>,
-    sides_of: Option<usize>,
+    sides_of: usize,
 }
 
 /// The comparison panel.
@@ -112,16 +114,22 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
             let (map, _) = s.map.build_or_default(s.seed);
             let job = Rc::new(RefCell::new(Comparison::new(&map, &s, seeds)));
             let on_change: Rc<dyn Fn()> = {
-                let (work, refresh) = (work.clone(), refresh.clone());
+                let (work, refresh, job) = (work.clone(), refresh.clone(), job.clone());
                 Rc::new(move || {
                     let mut w = work.borrow_mut();
-                    let finished = w.job.as_ref().is_some_and(|j| j.borrow().is_finished());
-                    if finished && w.phase.busy() {
+                    let job = job.borrow();
+                    // The charts fill in as the runs land: each finished run redraws them once.
+                    let (landed, _) = job.finished_runs();
+                    if landed != w.sides_of {
+                        (w.sides, w.sides_of) = (Rc::new(job.sides()), landed);
+                        w.version += 1;
+                    }
+                    if job.is_finished() && w.phase.busy() {
                         // Every worker has ended its last run: release the pool.
                         (w.pool, w.phase) = (None, RunPhase::Done);
                         (w.took_ms, w.version) = (now_ms() - w.started_at, w.version + 1);
                     }
-                    drop(w);
+                    drop((w, job));
                     refresh.force_update();
                 })
             };
@@ -134,6 +142,7 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
             let mut w = work.borrow_mut();
             (w.job, w.pool) = (Some(job), Some(pool));
             (w.phase, w.started_at) = (RunPhase::Running, now_ms());
+            (w.sides, w.sides_of) = (Rc::default(), 0);
             // The empty charts say that the runs are training.
             w.version += 1;
         }
@@ -141,46 +150,23 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
     let act = |action: RunAction| {
         let (work, refresh, on_start) = (work.clone(), refresh.clone(), on_start.clone());
         Callback::from(move |_: MouseEvent| {
-            let phase = work.borrow().phase;
-            match (action, phase) {
-                (RunAction::Start, _) => on_start(),
-                (RunAction::PauseOrResume, RunPhase::Running | RunPhase::Paused) => {
+            match action {
+                RunAction::Start => on_start(),
+                RunAction::PauseOrResume => {
                     let mut w = work.borrow_mut();
-                    let pausing = w.phase == RunPhase::Running;
-                    if let Some(pool) = &w.pool {
-                        if pausing { pool.pause() } else { pool.resume() }
-                    }
-                    w.phase = if pausing {
-                        RunPhase::Paused
-                    } else {
-                        RunPhase::Running
-                    };
+                    w.phase = pause_or_resume(w.phase, w.pool.as_ref());
                 }
-                (RunAction::Cancel, _) => {
+                RunAction::Cancel => {
                     let mut w = work.borrow_mut();
                     // Dropping the pool terminates its workers at once.
                     (w.pool, w.phase, w.version) = (None, RunPhase::Cancelled, w.version + 1);
                     w.job.iter().for_each(|j| j.borrow_mut().cancel());
                 }
-                _ => {}
             }
             refresh.force_update();
         })
     };
 
-    // The charts fill in as the runs land: each finished run redraws them once.
-    {
-        let mut w = work.borrow_mut();
-        let finished = w.job.as_ref().map(|j| j.borrow().finished_runs().0);
-        if finished.is_some() && w.sides_of != finished {
-            let sides = w
-                .job
-                .as_ref()
-                .map(|j| j.borrow().sides())
-                .unwrap_or_default();
-            (w.sides, w.sides_of, w.version) = (Rc::new(sides), finished, w.version + 1);
-        }
-    }
     let w = work.borrow();
     let job = w.job.as_ref().map(|j| j.borrow());
     let progress = job.as_ref().map_or(0.0, |j| j.progress());
@@ -225,7 +211,8 @@ pub fn compare_runs(props: &CompareRunsProps) -> Html {
                 &side.averages,
                 side.optimum,
                 episodes,
-                (dark, empty),
+                dark,
+                empty,
             )
         });
         html! {
